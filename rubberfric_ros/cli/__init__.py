@@ -1,0 +1,56 @@
+"""The ``rubberfric`` command line: curves, fits, friction, figures and synthetic bags.
+
+Each subcommand lives in its own module with two functions, ``add_parser(subparsers)`` and
+``run(args) -> int``. A user mistake (:class:`UsageError`, :class:`ValueError`, a missing file)
+becomes one line on stderr and exit code 2, never a traceback.
+"""
+
+import argparse
+import importlib
+import sys
+
+from rubberfric_ros.cli.common import UsageError
+
+# Subcommand name -> module under rubberfric_ros.cli. Modules are imported lazily so that
+# `rubberfric curve` does not pay for matplotlib or rosbags.
+SUBCOMMANDS = {
+    'curve': 'curve',
+    'fit': 'fit',
+    'friction': 'friction',
+    'figures': 'figures',
+    'synth': 'synth',
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line on stderr and exit code 2."""
+
+    def error(self, message):
+        sys.stderr.write(f'{self.prog}: error: {message}\n')
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the parser with every subcommand registered."""
+    parser = _Parser(prog='rubberfric', description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest='command', required=True, parser_class=_Parser)
+    for name, module in SUBCOMMANDS.items():
+        importlib.import_module(f'rubberfric_ros.cli.{module}').add_parser(sub)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Run the command line; return the process exit code."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.run(args) or 0)
+    except (UsageError, ValueError, OSError) as exc:
+        sys.stderr.write(f'rubberfric {args.command}: error: {exc}\n')
+        return 2
+    except KeyboardInterrupt:
+        sys.stderr.write(f'rubberfric {args.command}: interrupted\n')
+        return 130
+
+
+if __name__ == '__main__':
+    sys.exit(main())

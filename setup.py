@@ -1,0 +1,37 @@
+"""Packaging for rubberfric_ros (ament_python)."""
+
+from glob import glob
+
+from setuptools import find_packages, setup
+
+PACKAGE = 'rubberfric_ros'
+
+setup(
+    name=PACKAGE,
+    version='0.1.0',
+    packages=find_packages(exclude=['test', 'test.*', 'bench', 'bench.*']),
+    package_data={PACKAGE: ['py.typed']},
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
+        ('share/' + PACKAGE, ['package.xml']),
+        ('share/' + PACKAGE + '/config', glob('config/*.yaml') + glob('config/*.csv')),
+        ('share/' + PACKAGE + '/launch', glob('launch/*.launch.py')),
+        ('share/' + PACKAGE + '/msg', glob('msg_defs/rubberfric_msgs/msg/*.msg')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='rubberfric_ros developers',
+    maintainer_email='rubberfric@localhost',
+    description='Real-time tire-road contact force and rubber friction estimation '
+                '(modified brush model, Heinrich-Kluppel hysteresis friction) for ROS 2 Jazzy.',
+    license='Apache-2.0',
+    tests_require=['pytest'],
+    entry_points={
+        'console_scripts': [
+            'estimator = rubberfric_ros.node.estimator_node:main',
+            'replay = rubberfric_ros.bag.replay:main',
+            'record = rubberfric_ros.bag.record:main',
+            'rubberfric = rubberfric_ros.cli:main',
+        ],
+    },
+)
