@@ -8,7 +8,7 @@
     Gim's brush model with a nonlinear (Lopez-Pamies) rubber law and Heinrich-Kluppel hysteresis
     friction with the Payne effect and flash temperature (Bhave 2016).
   </description>
-  <maintainer email="rubberfric@localhost">rubberfric_ros developers</maintainer>
+  <maintainer email="maintainers@rubberfric.invalid">rubberfric_ros developers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>

@@ -21,7 +21,7 @@ setup(
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='rubberfric_ros developers',
-    maintainer_email='rubberfric@localhost',
+    maintainer_email='maintainers@rubberfric.invalid',
     description='Real-time tire-road contact force and rubber friction estimation '
                 '(modified brush model, Heinrich-Kluppel hysteresis friction) for ROS 2 Jazzy.',
     license='Apache-2.0',

@@ -1,0 +1,86 @@
+# The two commands of the README: `make demo` (the main job) and `make test`.
+# Each builds what is missing from nothing: a virtual environment with every dependency pinned
+# (requirements.txt + constraints.txt), the rubberfric_msgs interface package built into it, and
+# this package installed into it so that the ament index and `lib/rubberfric_ros/<exe>` resolve
+# as `ros2 run` expects. Stamps make a second run start its real work within seconds.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+PYTHON ?= python3
+VENV := .venv
+VENV_ABS := $(abspath $(VENV))
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip --disable-pip-version-check -q
+
+# Localhost-only DDS discovery, always (default discovery multicasts off the machine).
+export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
+export ROS_DOMAIN_ID ?= 57
+export AMENT_PREFIX_PATH := $(VENV_ABS)
+export CMAKE_PREFIX_PATH := $(VENV_ABS)
+export ROS_LOG_DIR ?= $(abspath build/ros_log)
+export MPLBACKEND := Agg
+export PYTHONDONTWRITEBYTECODE := 1
+
+DEPS_STAMP := $(VENV)/.stamp-deps
+MSGS_STAMP := $(VENV)/.stamp-msgs
+PKG_STAMP := $(VENV)/.stamp-pkg
+MSG_SOURCES := $(wildcard msg_defs/rubberfric_msgs/msg/*.msg) \
+	msg_defs/rubberfric_msgs/CMakeLists.txt msg_defs/rubberfric_msgs/package.xml
+PKG_SOURCES := setup.py setup.cfg package.xml resource/rubberfric_ros \
+	$(shell find rubberfric_ros config launch -type f -not -name '*.pyc' 2>/dev/null)
+EXECUTABLES := estimator replay record rubberfric
+OUT ?= out
+
+.PHONY: all setup test demo bench lint figures clean distclean
+
+all: setup
+setup: $(PKG_STAMP)
+
+$(DEPS_STAMP): requirements.txt constraints.txt tools/fix_ros_cmake_paths.py
+	@echo '== setup: virtual environment with pinned dependencies (about a minute, once)'
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PIP) install pip==26.3
+	$(PIP) install -r requirements.txt -c constraints.txt
+	$(PY) tools/fix_ros_cmake_paths.py $(VENV)
+	touch $@
+
+$(MSGS_STAMP): $(DEPS_STAMP) $(MSG_SOURCES)
+	@echo '== setup: building the rubberfric_msgs interface package into $(VENV)'
+	rm -rf build/rubberfric_msgs
+	cmake -S msg_defs/rubberfric_msgs -B build/rubberfric_msgs -DCMAKE_INSTALL_PREFIX=$(VENV_ABS) \
+		-DPython3_EXECUTABLE=$(VENV_ABS)/bin/python -DBUILD_TESTING=OFF > build/msgs-configure.log 2>&1 \
+		|| { cat build/msgs-configure.log; exit 1; }
+	cmake --build build/rubberfric_msgs -j 2 > build/msgs-build.log 2>&1 \
+		|| { tail -50 build/msgs-build.log; exit 1; }
+	cmake --install build/rubberfric_msgs > /dev/null
+	$(PY) -c 'import rubberfric_msgs.msg as m; m.TreadDeformation(); m.FrictionEstimate()'
+	touch $@
+
+$(PKG_STAMP): $(MSGS_STAMP) $(PKG_SOURCES)
+	@echo '== setup: installing rubberfric_ros into $(VENV)'
+	rm -rf build/lib build/bdist.* rubberfric_ros.egg-info
+	$(PIP) install --no-deps --no-build-isolation .
+	mkdir -p $(VENV)/lib/rubberfric_ros
+	for exe in $(EXECUTABLES); do ln -sf ../../bin/$$exe $(VENV)/lib/rubberfric_ros/$$exe; done
+	touch $@
+
+test: $(PKG_STAMP)
+	@mkdir -p $(ROS_LOG_DIR)
+	$(PY) -m pytest test
+
+demo: $(PKG_STAMP)
+	@mkdir -p $(ROS_LOG_DIR) $(OUT)
+	$(PY) -m rubberfric_ros.demo --out $(OUT)
+
+bench: $(PKG_STAMP)
+	@mkdir -p $(ROS_LOG_DIR)
+	for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b; done
+
+figures: $(PKG_STAMP)
+	$(VENV)/bin/rubberfric figures $(OUT)/figures
+
+clean:
+	rm -rf build rubberfric_ros.egg-info $(OUT) .pytest_cache
+
+distclean: clean
+	rm -rf $(VENV)

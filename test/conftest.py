@@ -1,0 +1,20 @@
+"""Test-wide environment: localhost-only DDS discovery, a private domain id, a temp log folder.
+
+This runs before any test module imports rclpy. Default DDS discovery multicasts off the machine,
+which these tests must never do, so the range is forced to LOCALHOST here and in the Makefile.
+"""
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+# A domain id of our own, derived from the process id, so parallel runs do not hear each other.
+os.environ.setdefault('RUBBERFRIC_TEST_DOMAIN', str(100 + os.getpid() % 100))
+os.environ['ROS_DOMAIN_ID'] = os.environ['RUBBERFRIC_TEST_DOMAIN']
+os.environ.setdefault('ROS_LOG_DIR', tempfile.mkdtemp(prefix='rubberfric-roslog-'))
+os.environ.setdefault('AMENT_PREFIX_PATH', sys.prefix)
+os.environ.setdefault('MPLBACKEND', 'Agg')
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
