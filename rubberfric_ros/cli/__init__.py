@@ -34,8 +34,15 @@ def build_parser() -> argparse.ArgumentParser:
     """Return the parser with every subcommand registered."""
     parser = _Parser(prog='rubberfric', description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest='command', required=True, parser_class=_Parser)
-    for name, module in SUBCOMMANDS.items():
-        importlib.import_module(f'rubberfric_ros.cli.{module}').add_parser(sub)
+    for module in SUBCOMMANDS.values():
+        qualified = f'rubberfric_ros.cli.{module}'
+        try:
+            importlib.import_module(qualified).add_parser(sub)
+        except ModuleNotFoundError as exc:
+            # Only a subcommand module that is absent altogether is skipped (test_cli_dispatch
+            # pins that every one is present); a missing dependency inside it still fails.
+            if exc.name != qualified:
+                raise
     return parser
 
 
