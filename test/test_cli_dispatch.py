@@ -1,0 +1,33 @@
+"""The ``rubberfric`` dispatcher: every contracted subcommand is present; mistakes are one line."""
+
+import subprocess
+import sys
+
+import pytest
+
+from rubberfric_ros import cli
+
+
+def test_every_contracted_subcommand_is_registered():
+    """Design.md names curve, fit, friction, figures and synth: all must be registered."""
+    parser = cli.build_parser()
+    choices = next(a for a in parser._actions if a.dest == 'command').choices
+    assert set(choices) == {'curve', 'fit', 'friction', 'figures', 'synth'}
+
+
+def test_unknown_subcommand_is_one_line_and_exit_2(capsys):
+    """An unknown subcommand exits 2 with a single stderr line and no traceback."""
+    with pytest.raises(SystemExit) as exc:
+        cli.main(['no-such-command'])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'Traceback' not in err[0]
+
+
+def test_console_script_runs_as_a_module():
+    """``python -m rubberfric_ros.cli --help`` exits 0 and lists the subcommands."""
+    out = subprocess.run([sys.executable, '-m', 'rubberfric_ros.cli', '--help'],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    for name in ('curve', 'fit', 'friction', 'figures', 'synth'):
+        assert name in out.stdout
