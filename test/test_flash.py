@@ -1,0 +1,114 @@
+"""Tests of the flash-temperature fixed point (E2, E4) and the section F heated numbers."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from rubberfric_ros.core.flash import (FlashConvergenceError, ThermalProperties,
+                                       flash_temperature, heating_time, temperature_rise)
+from rubberfric_ros.core.hysteresis import (SelfAffineSurface, SinusoidSurface,
+                                            hysteresis_friction)
+from rubberfric_ros.core.viscoelastic import PayneFSLS
+from rubberfric_ros.core.wlf import WLF
+
+PAYNE = PayneFSLS(E0=3e6, E1=8e6, tau=1.0, alpha=0.5, c=750.0, m=0.9)
+THESIS = SinusoidSurface(wavelength=0.82e-3, amplitude=0.2e-3)
+SIGMA0 = 0.2e6
+WLF_REF = WLF.universal(293.15)
+SPEEDS = np.logspace(-4, math.log10(50.0), 40)
+
+
+def test_reference_values_with_heating():
+    # physics.md F: d = 0.1 m, v = 1 m/s, T0 = T_ref = 293.15 K, universal WLF about 293.15 K.
+    result = flash_temperature(PAYNE, THESIS, 1.0, np.array([0.08, 0.01]), SIGMA0, 293.15,
+                               WLF_REF, ThermalProperties(0.25, 1100.0, 1800.0), 0.1)
+    t8, t1 = result.temperature
+    mu8, mu1 = result.mu
+    assert t8 == pytest.approx(300.1, rel=1e-3) and t1 == pytest.approx(304.9, rel=1e-3)
+    # mu is printed to 3 decimals only (2-3 significant figures): check the printed digits
+    assert round(float(mu8), 3) == 0.068 and round(float(mu1), 3) == 0.116
+    # and the consistency of the converged state: mu is mu_H at the converged temperature
+    np.testing.assert_allclose(result.mu, hysteresis_friction(
+        PAYNE, THESIS, 1.0, [0.08, 0.01], SIGMA0, result.temperature, WLF_REF), rtol=1e-12)
+
+
+def test_converged_state_is_a_fixed_point():
+    result = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0)
+    thermal = ThermalProperties()
+    rise = temperature_rise(result.mu, SIGMA0, SPEEDS, 0.1 / SPEEDS, thermal)
+    np.testing.assert_allclose(result.temperature, 293.15 + rise, atol=2e-6)
+
+
+def test_flash_heating_lowers_mu():
+    for eps in (0.01, 0.08):
+        cold = hysteresis_friction(PAYNE, THESIS, SPEEDS, eps, SIGMA0, 293.15, WLF_REF)
+        hot = flash_temperature(PAYNE, THESIS, SPEEDS, eps, SIGMA0).mu
+        assert np.all(hot < cold)
+
+
+def test_converged_temperature_higher_at_one_percent():
+    low = flash_temperature(PAYNE, THESIS, SPEEDS, 0.01, SIGMA0).temperature
+    high = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0).temperature
+    assert np.all(low > high) and np.all(high > 293.15)
+
+
+def test_iteration_count_reported():
+    result = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0)
+    assert result.iterations.shape == SPEEDS.shape
+    assert result.iterations.dtype.kind == 'i'
+    assert np.all(result.iterations >= 1) and np.all(result.iterations <= 40)
+    scalar = flash_temperature(PAYNE, THESIS, 1.0, 0.08, SIGMA0)
+    assert scalar.iterations.shape == () and 10 <= int(scalar.iterations) <= 30
+
+
+def test_non_convergence_raises():
+    with pytest.raises(FlashConvergenceError, match='did not converge'):
+        flash_temperature(PAYNE, THESIS, 1.0, 0.08, SIGMA0, max_iterations=3)
+    assert issubclass(FlashConvergenceError, RuntimeError)
+
+
+def test_asperity_heating_is_small():
+    asperity = flash_temperature(PAYNE, THESIS, SPEEDS, 0.01, SIGMA0, heating='asperity')
+    block = flash_temperature(PAYNE, THESIS, SPEEDS, 0.01, SIGMA0)
+    assert np.all(asperity.temperature < block.temperature)
+    at_1 = flash_temperature(PAYNE, THESIS, 1.0, 0.01, SIGMA0, heating='asperity')
+    assert 0.0 < float(at_1.temperature) - 293.15 < 3.0
+    np.testing.assert_allclose(heating_time(THESIS, 2.0, heating='asperity'),
+                               THESIS.wavelength / 4.0)
+
+
+def test_background_temperature_shifts_result():
+    warm = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0, 313.15)
+    cold = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0, 273.15)
+    assert np.all(warm.temperature > cold.temperature)
+    assert np.all(warm.mu < cold.mu)
+
+
+def test_self_affine_flash():
+    surf = SelfAffineSurface.with_closure(2.25, 1e-3, 0.5e-3, 0.1e-3)
+    result = flash_temperature(PAYNE, surf, SPEEDS, 0.08, SIGMA0)
+    assert np.all(np.isfinite(result.mu)) and np.all(result.temperature > 293.15)
+
+
+@pytest.mark.parametrize('kwargs', [dict(heating='bulk'), dict(sliding_distance=-1.0),
+                                    dict(tolerance=0.0), dict(max_iterations=0),
+                                    dict(background_temperature=100.0),
+                                    dict(background_temperature=math.nan)])
+def test_invalid_arguments(kwargs):
+    with pytest.raises(ValueError):
+        flash_temperature(PAYNE, THESIS, 1.0, 0.08, SIGMA0, **kwargs)
+
+
+@settings(max_examples=40, deadline=None)
+@given(e0=st.floats(5e5, 2e7), e1=st.floats(5e5, 3e7), tau=st.floats(1e-4, 1e2),
+       alpha=st.floats(0.1, 1.0), c=st.floats(0.0, 2e3), m=st.floats(0.2, 1.5),
+       eps=st.floats(1e-3, 0.3), t0=st.floats(253.15, 353.15), sigma0=st.floats(5e4, 5e5))
+def test_property_flash_converges_finite_positive(e0, e1, tau, alpha, c, m, eps, t0, sigma0):
+    mat = PayneFSLS(e0, e1, tau, alpha, c, m)
+    result = flash_temperature(mat, THESIS, SPEEDS, eps, sigma0, t0, max_iterations=3000)
+    assert np.all(np.isfinite(result.mu)) and np.all(result.mu > 0)
+    assert np.all(np.isfinite(result.temperature)) and np.all(result.temperature >= t0)
+    assert np.all(result.iterations >= 1)
