@@ -1,0 +1,158 @@
+"""Tread-profile inversion: forces against Gim's closed form, mu from the sliding part, checks."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rubberfric_ros.core.hyperelastic import LopezPamies
+from rubberfric_ros.core.tread import analyse_profile, TreadProfile, TreadStatus, \
+    validate_profile
+
+FZ, W, L, L0, MU = 1962.0, 0.16, 0.10, 0.008, 1.241
+LINEAR = LopezPamies.linear(0.81e6)
+FILLED = LopezPamies(0.8097e6, 5.313e1, 1.08, 4.40)
+
+
+def brush_profile(material, slip_x, slip_y, mu=MU, n=201, noise=0.0, seed=0):
+    """Return a brush-model deformation profile [m] (B8): adhesion line, then mu p."""
+    xi = np.linspace(0.0, L, n)
+    p_m = 1.5 * FZ / (W * L)
+    pressure = 4.0 * p_m * (xi / L) * (1.0 - xi / L)
+    slip = np.hypot(slip_x, slip_y)
+    g_adh = slip * xi / L0
+    sliding = material.shear_stress(g_adh) >= mu * pressure
+    sliding[0] = False
+    # Sliding starts at the first crossing; everything behind it slides (B5).
+    first = np.argmax(sliding) if sliding.any() else n
+    g = g_adh.copy()
+    g[first:] = material.shear_strain(mu * pressure[first:])
+    ux, uy = (slip_x / slip, slip_y / slip) if slip > 0 else (1.0, 0.0)
+    rng = np.random.default_rng(seed)
+    lon = g * ux * L0 + rng.normal(0.0, noise, n) * (noise > 0)
+    lat = g * uy * L0 + rng.normal(0.0, noise, n) * (noise > 0)
+    return TreadProfile(L, 0.0, xi[1] - xi[0], lon, lat, noise ** 2), first / (n - 1)
+
+
+def gim_fx(slip):
+    """Return Gim's longitudinal force [N] (A4, A5) for the linear material."""
+    k_s = LINEAR.mu0 * W * L ** 2 / (2.0 * L0)
+    u = max(0.0, 1.0 - k_s * slip / (3.0 * MU * FZ))
+    return k_s * slip * u ** 2 + MU * FZ * (1.0 - 3.0 * u ** 2 + 2.0 * u ** 3)
+
+
+@pytest.mark.parametrize('slip', [0.005, 0.02, 0.04, 0.08])
+def test_longitudinal_force_matches_gim(slip):
+    profile, _ = brush_profile(LINEAR, slip, 0.0, n=2001)
+    result = analyse_profile(LINEAR, profile, L0, W, FZ, L)
+    assert result.fx == pytest.approx(gim_fx(slip), rel=2e-3)
+    assert result.fy == pytest.approx(0.0, abs=1e-9)
+    assert result.mz == pytest.approx(0.0, abs=1e-9)
+
+
+def test_lateral_profile_gives_force_and_aligning_moment_signs():
+    profile, _ = brush_profile(FILLED, 0.0, 0.01)
+    result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    assert result.fy > 0.0
+    # Adhesion stress rises rearwards, behind the patch centre: Mz < 0 at small slip (A8).
+    assert result.mz < 0.0
+
+
+@pytest.mark.parametrize('slip', [1e-4, 0.01, 0.03])
+def test_aligning_moment_matches_gim(slip):
+    profile, _ = brush_profile(LINEAR, 0.0, slip, n=2001)
+    result = analyse_profile(LINEAR, profile, L0, W, FZ, L)
+    k_a = LINEAR.mu0 * W * L ** 2 / (2.0 * L0)
+    u = max(0.0, 1.0 - k_a * slip / (3.0 * MU * FZ))
+    # A8 with sin(theta) = 1 (pure lateral slip).
+    mz = (k_a * slip * L / 6.0) * u ** 2 * (3.0 - 4.0 * u) \
+        - 1.5 * MU * FZ * L * u ** 2 * (1.0 - u) ** 2
+    assert result.mz == pytest.approx(mz, rel=2e-3)
+    assert result.fy == pytest.approx(gim_fx(slip), rel=2e-3)
+
+
+@pytest.mark.parametrize('slip_x, slip_y', [(0.04, 0.0), (-0.06, 0.0), (0.03, 0.03), (0.2, 0.0)])
+def test_mu_recovered_from_noiseless_sliding_part(slip_x, slip_y):
+    profile, u_b = brush_profile(FILLED, slip_x, slip_y)
+    result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    assert result.status == TreadStatus.OK
+    assert result.mu == pytest.approx(MU, rel=1e-6)
+    assert result.breakaway == pytest.approx(u_b * L, abs=2.0 * profile.x_increment)
+    assert result.mu_variance >= 0.0
+
+
+def test_mu_with_noise_is_within_its_standard_deviation():
+    errors = []
+    for seed in range(40):
+        profile, _ = brush_profile(FILLED, 0.05, 0.0, n=101, noise=2e-5, seed=seed)
+        result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+        assert result.status == TreadStatus.OK
+        errors.append((result.mu - MU) / math.sqrt(result.mu_variance))
+    errors = np.asarray(errors)
+    # Standardised errors: mean near 0, spread near 1 when the variance is right.
+    assert abs(errors.mean()) < 0.6
+    assert 0.5 < errors.std() < 1.6
+
+
+def test_unknown_noise_uses_residual_variance():
+    profile, _ = brush_profile(FILLED, 0.05, 0.0, n=101, noise=2e-5, seed=1)
+    blind = TreadProfile(profile.contact_length, profile.x_start, profile.x_increment,
+                         profile.longitudinal, profile.lateral, 0.0)
+    known = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    unknown = analyse_profile(FILLED, blind, L0, W, FZ, L)
+    assert unknown.status == TreadStatus.OK
+    assert unknown.mu == pytest.approx(known.mu, rel=0.05)
+    assert unknown.mu_variance == pytest.approx(known.mu_variance, rel=0.7)
+
+
+def test_adhesion_only_profile_is_low_excitation():
+    # A brush profile always slides near the trailing edge (p -> 0); here less than one sample.
+    profile, u_b = brush_profile(FILLED, 0.0005, 0.0, n=101, noise=2e-6)
+    assert u_b > 0.99
+    result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    assert result.status == TreadStatus.LOW_EXCITATION
+    assert math.isnan(result.mu) and math.isnan(result.mu_variance)
+    assert result.fx > 0.0
+
+
+def test_free_rolling_is_low_excitation():
+    profile = TreadProfile(L, 0.0, L / 50, np.zeros(51), np.zeros(51), 0.0)
+    result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    assert result.status == TreadStatus.LOW_EXCITATION
+    assert result.fx == 0.0
+
+
+def test_unknown_contact_length_uses_the_default():
+    profile, _ = brush_profile(FILLED, 0.05, 0.0)
+    unknown = TreadProfile(0.0, 0.0, profile.x_increment, profile.longitudinal,
+                           profile.lateral, 0.0)
+    assert analyse_profile(FILLED, unknown, L0, W, FZ, L).mu == pytest.approx(MU, rel=1e-6)
+
+
+@pytest.mark.parametrize('kwargs, words', [
+    ({'longitudinal': np.zeros(0)}, 'at least 2'),
+    ({'longitudinal': np.zeros(1)}, 'at least 2'),
+    ({'longitudinal': np.array([0.0, math.nan, 0.0]), 'lateral': np.zeros(0)}, 'finite'),
+    ({'x_increment': 0.0}, 'x_increment'),
+    ({'x_increment': -1e-3}, 'x_increment'),
+    ({'x_start': math.inf}, 'x_start'),
+    ({'lateral': np.zeros(2)}, 'lateral'),
+    ({'variance': -1.0}, 'variance'),
+    ({'x_increment': 0.01}, 'beyond the contact length'),
+])
+def test_invalid_profiles_have_reasons(kwargs, words):
+    fields = dict(contact_length=L, x_start=0.0, x_increment=1e-3, longitudinal=np.zeros(20),
+                  lateral=np.zeros(20), variance=0.0)
+    fields.update(kwargs)
+    profile = TreadProfile(**fields)
+    assert words in validate_profile(profile, L)
+    result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    assert result.status == TreadStatus.INVALID_INPUT
+    assert result.fx is None and words in result.reason
+
+
+def test_one_axis_profile_is_accepted():
+    profile, _ = brush_profile(FILLED, 0.05, 0.0)
+    one_axis = TreadProfile(L, 0.0, profile.x_increment, profile.longitudinal, np.zeros(0), 0.0)
+    result = analyse_profile(FILLED, one_axis, L0, W, FZ, L)
+    assert result.status == TreadStatus.OK and result.fy == 0.0
