@@ -141,8 +141,8 @@ def test_unknown_contact_length_uses_the_default():
     ({'x_increment': 0.01}, 'beyond the contact length'),
 ])
 def test_invalid_profiles_have_reasons(kwargs, words):
-    fields = dict(contact_length=L, x_start=0.0, x_increment=1e-3, longitudinal=np.zeros(20),
-                  lateral=np.zeros(20), variance=0.0)
+    fields = {'contact_length': L, 'x_start': 0.0, 'x_increment': 1e-3,
+              'longitudinal': np.zeros(20), 'lateral': np.zeros(20), 'variance': 0.0}
     fields.update(kwargs)
     profile = TreadProfile(**fields)
     assert words in validate_profile(profile, L)

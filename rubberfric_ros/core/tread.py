@@ -4,8 +4,8 @@ Tread-deformation profile -> shear stress, tread forces and a friction estimate.
 One pass of a piezo-instrumented tread element gives its shear deformation ``d(xi)`` [m] at
 samples ``xi_i = x_start + i * x_increment`` from the leading edge. With the tread
 thickness ``L0`` the shear strain is ``g = d / L0`` (B4) and the stress follows the material's
-2-D simple-shear law (B8): ``tau_{x,y} = 2 W'(3 + g_x^2 + g_y^2) g_{x,y}``. The forces integrate the stress over
-the measured profile with the trapezoid rule::
+2-D simple-shear law (B8): ``tau_{x,y} = 2 W'(3 + g_x^2 + g_y^2) g_{x,y}``. The forces
+integrate the stress over the measured profile with the trapezoid rule::
 
     Fx = w int tau_x dxi,   Fy = w int tau_y dxi,   Mz = w int (l/2 - xi) tau_y dxi
 
