@@ -1,0 +1,512 @@
+"""Modified brush model: nonlinear shear law and tread thickness L0 (B4-B8, thesis ch. 4).
+
+Source: thesis Eqs. 4.8-4.14 and appendix D, reconstructed in physics.md B4 (tread strain
+g = S xi / L0), B5 (longitudinal), B6 (lateral, aligning moment with the lever of A8), B7 (camber),
+B8 (combined slip, 2-D simple shear), on the pressure of A2. The shear law is any
+:class:`~rubberfric_ros.core.hyperelastic.LopezPamies` (B1-B3).
+
+With u = xi / l and c = S l / L0 the adhesion strain is g = c u, and the breakaway u_b is the first
+u where tau(c u) >= mu p(u) = 4 mu p_m u (1 - u), i.e. the first root of
+h(u) = c phi(c u) - 4 mu p_m (1 - u) with phi(g) = tau(g) / g. Forces follow in closed form:
+F = w l W(3 + g_b^2) / c + mu Fz (1 - 3 u_b^2 + 2 u_b^3).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+from rubberfric_ros.core import gim
+from rubberfric_ros.core.gim import (BrushResult, CombinedResult, ContactPatch, check_slip,
+                                     slip_components)
+from rubberfric_ros.core.hyperelastic import LopezPamies
+
+__all__ = ['BrushResult', 'CombinedResult', 'ContactPatch', 'adhesion_strain_cap',
+           'breakaway', 'camber_force', 'combined_slip', 'linear_stiffness',
+           'longitudinal_force', 'lateral_force', 'stress_profile']
+
+# Grid used to bracket the first breakaway root when tau(g)/g is not monotone increasing.
+_SCAN_POINTS = 64
+# Gauss-Legendre rule for the camber stress (smooth on each segment between crossings).
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
+_TOL = 1e-15
+# Large arrays of slip with one friction value use an interpolated breakaway table.
+_TABLE_MIN_SIZE = 4096
+_TABLE_NODES = 1024
+
+
+def linear_stiffness(material: LopezPamies, patch: ContactPatch) -> float:
+    """Return K_s = mu0 w l^2 / (2 L0) [N], the small-slip stiffness of the linear limit (B5)."""
+    return material.mu0 * patch.width * patch.length ** 2 / (2.0 * patch.tread_thickness)
+
+
+def adhesion_strain_cap(material: LopezPamies, patch: ContactPatch, mu=None) -> float:
+    """Return g_max = tau^-1(mu p_m) [-], the largest adhesion-zone shear strain (physics.md B)."""
+    mu = patch.mu if mu is None else mu
+    return _shear_strain_scalar(material, float(mu) * patch.mean_pressure)
+
+
+def _shear_strain_scalar(material: LopezPamies, tau: float) -> float:
+    # Pure-float Newton: the node calls this once per cycle and numpy overhead would dominate.
+    terms = material._terms()
+    hi = tau / material.mu0
+    if not material.is_stiffening:
+        while _tau_f(terms, hi) < tau:
+            hi = 2.0 * hi + 1.0
+    lo, g = 0.0, hi
+    for _ in range(100):
+        x = g * g / 3.0
+        f = _tau_f(terms, g) - tau
+        if f <= 0:
+            lo = g
+        if f >= 0:
+            hi = g
+        df = sum(m * (1.0 + x) ** (a - 2.0) * (1.0 + (2.0 * a - 1.0) * x) for m, a in terms)
+        new = g - f / df
+        if not lo <= new <= hi:
+            new = 0.5 * (lo + hi)
+        if abs(new - g) <= 1e-14 * max(g, 1e-300):
+            return new
+        g = new
+    return g
+
+
+def _tau_f(terms, g):
+    x = g * g / 3.0
+    return g * sum(m * (1.0 + x) ** (a - 1.0) for m, a in terms)
+
+
+def breakaway(material: LopezPamies, patch: ContactPatch, slip, mu=None) -> np.ndarray:
+    """Return the adhesion fraction u_b = xi_b / l [-] for a slip magnitude |S| [-] (B5).
+
+    xi_b is the first point of the patch where tau(S xi / L0) >= mu p(xi); u_b = 0 when the whole
+    patch slides, 1 at zero slip. Correct for stiffening, softening and mixed laws; vectorised.
+    """
+    s = np.abs(np.asarray(slip, dtype=float))
+    mu = patch.mu if mu is None else mu
+    c = s * patch.length / patch.tread_thickness
+    return _solve_u(material, c, 4.0 * np.asarray(mu, dtype=float) * patch.mean_pressure)
+
+
+def _solve_u(material, c, q):
+    """Return the first root u in [0, 1] of h(u) = c phi(c u) - q (1 - u)."""
+    if np.ndim(c) == 0 and np.ndim(q) == 0:
+        return np.asarray(_solve_u_scalar(material, float(c), float(q)))
+    if np.ndim(q) == 0 and np.size(c) >= _TABLE_MIN_SIZE and material.is_stiffening:
+        return _solve_u_table(material, np.asarray(c, dtype=float), float(q))
+    return _solve_u_newton(material, c, q)
+
+
+def _solve_u_newton(material, c, q):
+    c, q = np.broadcast_arrays(np.asarray(c, dtype=float), np.asarray(q, dtype=float))
+    terms = material._terms()
+    mu0 = material.mu0
+    slides = c * mu0 >= q
+    if material.is_stiffening:
+        # h is increasing; the linear root 1 - c mu0 / q lies right of the true root.
+        lo = np.zeros_like(c)
+        hi = np.clip(1.0 - c * mu0 / q, 0.0, 1.0)
+    else:
+        lo, hi = _scan_bracket(terms, c, q)
+    u = _newton_u(terms, c, q, lo, hi)
+    return np.where(slides, 0.0, np.where(c > 0, u, 1.0))
+
+
+@functools.lru_cache(maxsize=64)
+def _breakaway_table(material, q):
+    """Return (c_end, u_k, h du/dc_k) on a uniform grid of c in [0, c_end] (stiffening laws)."""
+    c_end = q / material.mu0
+    c = np.linspace(0.0, c_end, _TABLE_NODES + 1)
+    u = _solve_u_newton(material, c, q)
+    g = c * u
+    x1 = 1.0 + g * g / 3.0
+    phi = sum(m * x1 ** (a - 1.0) for m, a in material._terms())
+    dphi = sum(m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0) for m, a in material._terms())
+    # Implicit derivative of h(u, c) = 0.
+    slope = -(phi + g * dphi) / (c * c * dphi + q)
+    step = c_end / _TABLE_NODES
+    return c_end, u, slope * step
+
+
+def _solve_u_table(material, c, q):
+    # Cubic Hermite interpolation of the exact root at the nodes, with its exact slope: the
+    # interpolation error is below 1e-12 and this is 5-10x cheaper than Newton on large arrays.
+    c_end, u_k, d_k = _breakaway_table(material, q)
+    t = c * (_TABLE_NODES / c_end)
+    i = np.minimum(t.astype(np.intp), _TABLE_NODES - 1)
+    f = t - i
+    u0, u1 = u_k[i], u_k[i + 1]
+    d0, d1 = d_k[i], d_k[i + 1]
+    f2 = f * f
+    f3 = f2 * f
+    u = u0 + f * d0 + f2 * (3.0 * (u1 - u0) - 2.0 * d0 - d1) + f3 * (2.0 * (u0 - u1) + d0 + d1)
+    return np.where(c >= c_end, 0.0, u)
+
+
+def _h_and_slope(terms, c, q, u):
+    g = c * u
+    x = g * g / 3.0
+    lx = np.log1p(x)
+    phi = 0.0
+    dphi = 0.0
+    for m, a in terms:
+        phi = phi + m * np.exp((a - 1.0) * lx)
+        if a != 1.0:
+            dphi = dphi + m * (a - 1.0) * (2.0 * g / 3.0) * np.exp((a - 2.0) * lx)
+    return c * phi - q * (1.0 - u), c * c * dphi + q
+
+
+def _newton_u(terms, c, q, lo, hi):
+    u = hi.copy()
+    for _ in range(80):
+        h, dh = _h_and_slope(terms, c, q, u)
+        lo = np.where(h <= 0, u, lo)
+        hi = np.where(h >= 0, u, hi)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            new = u - h / dh
+        bad = ~((new >= lo) & (new <= hi))
+        new = np.where(bad, 0.5 * (lo + hi), new)
+        step = np.abs(new - u)
+        u = new
+        if np.all((step <= _TOL) | (hi - lo <= _TOL)):
+            break
+    return u
+
+
+def _scan_bracket(terms, c, q):
+    # First sign change of h on a grid of u: the adhesion zone ends at the first crossing.
+    grid = np.linspace(0.0, 1.0, _SCAN_POINTS + 1)
+    h, _ = _h_and_slope(terms, c[..., None], q[..., None], grid)
+    positive = h >= 0
+    positive[..., -1] = True
+    first = np.argmax(positive, axis=-1)
+    first = np.maximum(first, 1)
+    return grid[first - 1], grid[first]
+
+
+def _solve_u_scalar(material, c, q):
+    if c <= 0:
+        return 1.0
+    mu0 = material.mu0
+    if c * mu0 >= q:
+        return 0.0
+    terms = material._terms()
+    if material.is_stiffening:
+        lo, hi = 0.0, min(1.0, 1.0 - c * mu0 / q)
+    else:
+        lo, hi = 0.0, 1.0
+        step = 1.0 / _SCAN_POINTS
+        for k in range(1, _SCAN_POINTS + 1):
+            if _h_scalar(terms, c, q, k * step)[0] >= 0:
+                lo, hi = (k - 1) * step, k * step
+                break
+    u = hi
+    for _ in range(100):
+        h, dh = _h_scalar(terms, c, q, u)
+        if h <= 0:
+            lo = u
+        if h >= 0:
+            hi = u
+        new = u - h / dh if dh > 0 else -1.0
+        if not lo <= new <= hi:
+            new = 0.5 * (lo + hi)
+        if abs(new - u) <= _TOL or hi - lo <= _TOL:
+            return new
+        u = new
+    return u
+
+
+def _h_scalar(terms, c, q, u):
+    g = c * u
+    x1 = 1.0 + g * g / 3.0
+    phi = 0.0
+    dphi = 0.0
+    for m, a in terms:
+        phi += m * x1 ** (a - 1.0)
+        if a != 1.0:
+            dphi += m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
+    return c * phi - q * (1.0 - u), c * c * dphi + q
+
+
+def _sliding_share(u):
+    return 1.0 - 3.0 * u * u + 2.0 * u * u * u
+
+
+def _adhesion_force(material, patch, c, u):
+    """Return w int_0^{xi_b} tau = w l W(3 + (c u)^2) / c = w l c u^2 W(3 + g^2) / g^2 [N]."""
+    g = c * u
+    with np.errstate(divide='ignore', invalid='ignore'):
+        f = (patch.width * patch.length) * material.shear_energy(g) / c
+    # c = 0 (no slip) gives no force; the limit is finite, so NaN only there.
+    return np.where(c > 0, f, 0.0)
+
+
+def _adhesion_moment(material, patch, c, u):
+    """Return w int_0^{xi_b} tau (l/2 - xi) dxi = w l^2 (W / (2c) - M / c^2) [N m]."""
+    g = c * u
+    with np.errstate(divide='ignore', invalid='ignore'):
+        m = patch.width * patch.length ** 2 * (
+            material.shear_energy(g) / (2.0 * c) - material.shear_moment_integral(g) / c ** 2)
+    return np.where(c > 0, m, 0.0)
+
+
+def _pure(material, patch, slip, mu, stiffness, with_moment=True):
+    """Shared longitudinal/lateral evaluation for a slip magnitude; returns F, Mz, u, ratio."""
+    fz, l = patch.normal_load, patch.length
+    c = slip * (l / patch.tread_thickness)
+    u = _solve_u(material, c, 4.0 * mu * patch.mean_pressure)
+    mu_fz = mu * fz
+    force = _adhesion_force(material, patch, c, u) + mu_fz * _sliding_share(u)
+    if with_moment:
+        moment = _adhesion_moment(material, patch, c, u) - (1.5 * l) * mu_fz * (u * (1 - u)) ** 2
+        moment = np.where(slip > 0, moment, 0.0)
+    else:
+        moment = None
+    u_lin = np.maximum(0.0, 1.0 - slip * (stiffness / 3.0) / mu_fz)
+    linear = stiffness * slip * u_lin ** 2 + mu_fz * _sliding_share(u_lin)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        ratio = np.where(slip > 0, force / linear, 1.0)
+    return force, moment, u, ratio
+
+
+def longitudinal_force(material: LopezPamies, patch: ContactPatch, slip) -> BrushResult:
+    """Return Fx [N] for slip ratio S_s in [0, 1] with the nonlinear law and tread L0 (B5).
+
+    aligning_moment is zero (pure longitudinal slip has no lateral stress).
+    """
+    s = check_slip(slip)
+    force, _, u, ratio = _pure(material, patch, s, patch.mu, linear_stiffness(material, patch),
+                               with_moment=False)
+    g_max = adhesion_strain_cap(material, patch)
+    return BrushResult(force, u, np.full_like(force, g_max), ratio, np.zeros_like(force))
+
+
+def lateral_force(material: LopezPamies, patch: ContactPatch, slip_angle) -> BrushResult:
+    """Return Fy [N] and Mz [N m] for a signed slip angle [rad], free rolling (B6, A8 lever).
+
+    S_a = |tan alpha|; Fy has the sign of alpha and Mz < 0 at small alpha > 0 (trail l/6).
+    """
+    alpha = np.asarray(slip_angle, dtype=float)
+    if np.any(~(np.abs(alpha) < 0.5 * math.pi)):
+        raise ValueError('slip_angle must be in (-pi/2, pi/2) rad')
+    sa = np.abs(np.tan(alpha))
+    force, moment, u, ratio = _pure(material, patch, sa, patch.mu,
+                                    linear_stiffness(material, patch))
+    sign = np.sign(alpha)
+    g_max = adhesion_strain_cap(material, patch)
+    return BrushResult(sign * force, u, np.full_like(force, g_max), ratio, sign * moment)
+
+
+def camber_force(material: LopezPamies, patch: ContactPatch, camber) -> BrushResult:
+    """Return the camber thrust F_yg = w int_0^l min(tau(y_g/L0), mu p) dxi [N] (B7).
+
+    y_g(xi) = xi (l - xi) sin(gamma) / (2 R) (A7); Fy follows the sign of sin(gamma). The stress
+    is symmetric about the patch centre, so aligning_moment is zero. adhesion_fraction is the
+    share of the patch length that adheres (not necessarily a leading-edge zone).
+    """
+    gamma = np.asarray(camber, dtype=float)
+    if np.any(~(np.abs(gamma) < 0.5 * math.pi)):
+        raise ValueError('camber must be in (-pi/2, pi/2) rad')
+    mu = patch.mu
+    kappa = _camber_kappa(patch, gamma)
+    force, share = _camber_integral(material, patch, kappa, 4.0 * mu * patch.mean_pressure,
+                                    np.ones_like(kappa))
+    force = np.sign(gamma) * force
+    k_a = linear_stiffness(material, patch)
+    lin = gim.camber_force(patch, gamma, k_a).force
+    with np.errstate(divide='ignore', invalid='ignore'):
+        ratio = np.where(lin != 0, force / lin, 1.0)
+    g_max = adhesion_strain_cap(material, patch)
+    return BrushResult(force, share, np.full_like(force, g_max), ratio, np.zeros_like(force))
+
+
+def _camber_kappa(patch, gamma):
+    # Camber strain y_g / L0 = kappa u (1 - u).
+    return patch.length ** 2 * np.abs(np.sin(gamma)) / (2.0 * patch.radius * patch.tread_thickness)
+
+
+def _camber_integral(material, patch, kappa, q, u_end):
+    """Return (w l int_0^{u_end} min(tau(kappa u(1-u)), q u(1-u)) du [N], adhering share)."""
+    kappa, q, u_end = np.broadcast_arrays(np.asarray(kappa, float), np.asarray(q, float),
+                                          np.asarray(u_end, float))
+    terms = material._terms()
+    alphas = [a for _, a in terms]
+    if all(a >= 1.0 for a in alphas) or all(a <= 1.0 for a in alphas):
+        edges, adhere_mid = _camber_crossings(material, kappa, q)
+        bounds = [np.zeros_like(kappa), edges, 1.0 - edges, np.ones_like(kappa)]
+    else:
+        panels = 32
+        bounds = [np.full_like(kappa, k / panels) for k in range(panels + 1)]
+        adhere_mid = None
+    total = np.zeros_like(kappa)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        a = np.minimum(a, u_end)
+        b = np.minimum(b, u_end)
+        half = 0.5 * (b - a)
+        u = (0.5 * (a + b))[..., None] + half[..., None] * _GL_X
+        qu = u * (1.0 - u)
+        stress = np.minimum(material.shear_stress(kappa[..., None] * qu), q[..., None] * qu)
+        total = total + half * (stress @ _GL_W)
+    force = patch.width * patch.length * total
+    if adhere_mid is None:
+        share = _adhering_share_dense(material, kappa, q, u_end)
+    else:
+        inner = np.clip(np.minimum(1.0 - edges, u_end) - edges, 0.0, None)
+        outer = np.minimum(edges, u_end) + np.clip(u_end - (1.0 - edges), 0.0, None)
+        share = np.where(adhere_mid, inner, outer)
+    return force, share
+
+
+def _camber_crossings(material, kappa, q):
+    """Return the edge width u1 where the camber stress meets mu p, and whether the middle adheres.
+
+    Adhesion holds where kappa phi(kappa s) < q, s = u (1 - u) in [0, 1/4]; phi = tau/g is
+    monotone here, so there is at most one crossing s* and u1 = (1 - sqrt(1 - 4 s*)) / 2.
+    """
+    stiff = material.is_stiffening
+    with np.errstate(divide='ignore', invalid='ignore'):
+        target = np.where(kappa > 0, q / kappa, np.inf)
+    g_end = 0.25 * kappa
+    phi_end = material.secant_modulus(g_end)
+    lo = np.zeros_like(kappa)
+    hi = g_end.copy()
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        below = material.secant_modulus(mid) < target
+        # Stiffening: phi rises through the target; softening: it falls through it.
+        lo, hi = (np.where(below, mid, lo), np.where(below, hi, mid)) if stiff else             (np.where(below, lo, mid), np.where(below, mid, hi))
+    with np.errstate(divide='ignore', invalid='ignore'):
+        s_star = np.where(kappa > 0, 0.5 * (lo + hi) / kappa, 0.25)
+    mu0 = material.mu0
+    if stiff:
+        # Edges adhere, the middle slides; all slides when even the small-strain stress is over.
+        s_star = np.where(target <= mu0, 0.0, np.where(phi_end < target, 0.25, s_star))
+    else:
+        # Edges slide, the middle adheres.
+        s_star = np.where(target >= mu0, 0.0, np.where(phi_end >= target, 0.25, s_star))
+    edges = 0.5 * (1.0 - np.sqrt(np.clip(1.0 - 4.0 * s_star, 0.0, 1.0)))
+    return edges, np.full(kappa.shape, not stiff)
+
+
+def _adhering_share_dense(material, kappa, q, u_end, points=2001):
+    u = np.linspace(0.0, 1.0, points)
+    qu = u * (1.0 - u)
+    stick = material.shear_stress(kappa[..., None] * qu) < q[..., None] * qu
+    stick &= u <= u_end[..., None]
+    return stick.mean(axis=-1)
+
+
+def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_angle,
+                  camber=0.0, mu=None) -> CombinedResult:
+    """Return Fx, Fy [N], Mz [N m] for combined slip with the nonlinear law (B8, A9).
+
+    ``slip_ratio`` signed (+ traction) [-] in [-1, 1], ``slip_angle`` signed [rad], ``camber``
+    [rad]; ``mu`` [-] overrides patch.mu (scalar or broadcasting array). Strains are 2-D simple
+    shear along (S_s, S_a) with I1 = 3 + g_x^2 + g_y^2, so the breakaway uses |S| and the forces
+    are resolved along (S_s, S_a). Camber (simplification, as Gim's A9): its thrust is the B7
+    integrand over the adhesion zone [0, xi_b] of the slip, added to Fy; the camber strain is not
+    added to the slip strain in I1 or in the breakaway condition, and adds no Mz.
+    linear_ratio compares |F_xy| with linear Gim of the same mu0.
+    """
+    mu = patch.mu if mu is None else mu
+    if isinstance(slip_ratio, (float, int)) and isinstance(slip_angle, (float, int)) \
+            and isinstance(mu, (float, int)) and camber == 0:
+        return _combined_scalar(material, patch, float(slip_ratio), float(slip_angle), float(mu))
+    s, sa = slip_components(slip_ratio, slip_angle)
+    if np.ndim(mu) == 0:
+        if not (math.isfinite(mu) and mu > 0):
+            raise ValueError(f'mu must be > 0, got {mu!r}')
+    elif np.any(~(np.asarray(mu, dtype=float) > 0)):
+        raise ValueError('mu must be > 0')
+    fz, l = patch.normal_load, patch.length
+    magnitude = np.hypot(s, sa)
+    force, moment_y, u, ratio = _pure(material, patch, magnitude, mu,
+                                      linear_stiffness(material, patch))
+    with np.errstate(divide='ignore', invalid='ignore'):
+        cos_t = np.where(magnitude > 0, s / magnitude, 0.0)
+        sin_t = np.where(magnitude > 0, sa / magnitude, 0.0)
+    fx = force * cos_t
+    fy = force * sin_t
+    # _pure's moment is the pure-lateral one with sin(theta) = 1; project it.
+    mz = moment_y * sin_t
+    gamma = np.asarray(camber, dtype=float)
+    if np.any(gamma != 0):
+        if np.any(~(np.abs(gamma) < 0.5 * math.pi)):
+            raise ValueError('camber must be in (-pi/2, pi/2) rad')
+        kappa = _camber_kappa(patch, gamma)
+        q = 4.0 * np.asarray(mu, dtype=float) * patch.mean_pressure
+        fyg, _ = _camber_integral(material, patch, kappa, q, u)
+        fy = fy + np.sign(gamma) * fyg
+    if np.ndim(mu) == 0:
+        g_max = adhesion_strain_cap(material, patch, mu)
+        g_max = np.full_like(fx, g_max)
+    else:
+        tau = np.asarray(mu, dtype=float) * patch.mean_pressure
+        g_max = np.broadcast_to(material.shear_strain(tau), fx.shape).copy()
+    del l, fz
+    return CombinedResult(fx, fy, mz, np.asarray(u, dtype=float), g_max,
+                          np.asarray(ratio, dtype=float) * np.ones_like(fx))
+
+
+def stress_profile(material: LopezPamies, patch: ContactPatch, slip, xi) -> np.ndarray:
+    """Return the longitudinal shear stress sigma_x(xi) [Pa] along the patch at slip S_s (B5).
+
+    tau(S_s xi / L0) in the adhesion zone xi <= xi_b, mu p(xi) behind it; ``xi`` [m] from the
+    leading edge. ``slip`` must be a scalar.
+    """
+    s = float(check_slip(slip))
+    xi = np.asarray(xi, dtype=float)
+    u_b = float(breakaway(material, patch, s))
+    u = xi / patch.length
+    sliding = patch.mu * 4.0 * patch.mean_pressure * u * (1.0 - u)
+    adhesion = material.shear_stress(s * xi / patch.tread_thickness)
+    return np.where(u <= u_b, adhesion, sliding)
+
+
+def _combined_scalar(material, patch, s, alpha, mu):
+    """Return combined_slip for plain floats without camber, in float arithmetic (node path)."""
+    from scipy.special import hyp2f1
+    if not abs(s) <= 1.0:
+        raise ValueError(f'slip_ratio must be in [-1, 1], got {s!r}')
+    if not abs(alpha) < 0.5 * math.pi:
+        raise ValueError(f'slip_angle must be in (-pi/2, pi/2) rad, got {alpha!r}')
+    if not (math.isfinite(mu) and mu > 0):
+        raise ValueError(f'mu must be > 0, got {mu!r}')
+    sa = math.tan(alpha) * (1.0 - s if s > 0 else 1.0)
+    magnitude = math.hypot(s, sa)
+    fz, w, l = patch.normal_load, patch.width, patch.length
+    p_m = patch.mean_pressure
+    g_max = _strain_cap_cached(material, mu * p_m)
+    if magnitude == 0.0:
+        zero = np.asarray(0.0)
+        return CombinedResult(zero, zero, zero, np.asarray(1.0), np.asarray(g_max),
+                              np.asarray(1.0))
+    c = magnitude * l / patch.tread_thickness
+    q = 4.0 * mu * p_m
+    u = _solve_u_scalar(material, c, q)
+    g = c * u
+    x = g * g / 3.0
+    energy = 0.0
+    moment_integral = 0.0
+    for m, a in material._terms():
+        energy += 1.5 * m / a * math.expm1(a * math.log1p(x))
+        moment_integral += m * g ** 3 / 3.0 * (1.0 if a == 1.0 else hyp2f1(1.0 - a, 1.5, 2.5, -x))
+    mu_fz = mu * fz
+    share = 1.0 - 3.0 * u * u + 2.0 * u ** 3
+    force = w * l * energy / c + mu_fz * share
+    moment = w * l * l * (energy / (2.0 * c) - moment_integral / (c * c)) \
+        - 1.5 * l * mu_fz * (u * (1.0 - u)) ** 2
+    stiffness = linear_stiffness(material, patch)
+    u_lin = max(0.0, 1.0 - stiffness * magnitude / (3.0 * mu_fz))
+    linear = stiffness * magnitude * u_lin ** 2 + mu_fz * (1.0 - 3.0 * u_lin ** 2 + 2.0 * u_lin ** 3)
+    cos_t, sin_t = s / magnitude, sa / magnitude
+    return CombinedResult(np.asarray(force * cos_t), np.asarray(force * sin_t),
+                          np.asarray(moment * sin_t), np.asarray(u), np.asarray(g_max),
+                          np.asarray(force / linear))
+
+
+@functools.lru_cache(maxsize=256)
+def _strain_cap_cached(material, tau):
+    return _shear_strain_scalar(material, tau)
