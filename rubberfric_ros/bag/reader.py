@@ -1,0 +1,126 @@
+"""
+Read rosbag2 bags (MCAP or SQLite, folder or single ``.mcap`` file) with rosbags.
+
+Every failure (missing path, empty folder, unreadable metadata, truncated or corrupt storage,
+unknown message type) becomes a :class:`~rubberfric_ros.bag.BagError` whose message is one line
+naming the bag, so the executables print it and exit non-zero without a traceback.
+"""
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+import json
+from pathlib import Path
+from typing import Any
+
+from rubberfric_ros.bag import BagError
+from rubberfric_ros.bag.msgdefs import typestore
+
+
+@dataclass(frozen=True)
+class BagInfo:
+    """What a bag holds: topics with types and counts, time span [ns], custom metadata."""
+
+    path: Path
+    topics: dict[str, str]
+    counts: dict[str, int]
+    message_count: int
+    start_time: int
+    end_time: int
+    custom_data: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        """Return the time from the first to the last message [s]."""
+        return max(0, self.end_time - self.start_time) * 1e-9
+
+    def parameters(self) -> dict:
+        """Return the ``rubberfric.parameters`` metadata decoded from JSON ({} if absent)."""
+        text = self.custom_data.get('rubberfric.parameters')
+        return json.loads(text) if text else {}
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0] if text else type(exc).__name__
+
+
+def _reader(path: Path):
+    # Imported here so that importing this module stays cheap for the command line.
+    from rosbags.rosbag2 import Reader
+    if not path.exists():
+        raise BagError(f'bag {path} does not exist')
+    if path.is_dir() and not (path / 'metadata.yaml').is_file():
+        if any(path.glob('*.mcap')):
+            # A folder with an MCAP file but no metadata: read the file itself.
+            mcaps = sorted(path.glob('*.mcap'))
+            if len(mcaps) == 1:
+                path = mcaps[0]
+            else:
+                raise BagError(f'bag {path}: no metadata.yaml and {len(mcaps)} .mcap files')
+        else:
+            raise BagError(f'bag {path}: not a rosbag2 bag (no metadata.yaml)')
+    try:
+        return Reader(path)
+    except Exception as exc:  # rosbags raises several types; the user needs one line
+        raise BagError(f'bag {path}: {_one_line(exc)}') from None
+
+
+def bag_info(path: Path | str) -> BagInfo:
+    """Open the bag at ``path`` and return what it holds (raises ``BagError``)."""
+    path = Path(path)
+    reader = _reader(path)
+    try:
+        with reader:
+            topics = {c.topic: c.msgtype for c in reader.connections}
+            counts = {c.topic: int(c.msgcount) for c in reader.connections}
+            custom = getattr(reader.storage, 'metadata', None)
+            custom = dict(getattr(custom, 'custom', None) or {})
+            return BagInfo(path=path, topics=topics, counts=counts,
+                           message_count=int(reader.message_count),
+                           start_time=int(reader.start_time) if reader.message_count else 0,
+                           end_time=int(reader.end_time) if reader.message_count else 0,
+                           custom_data={str(k): str(v) for k, v in custom.items()})
+    except BagError:
+        raise
+    except Exception as exc:
+        raise BagError(f'bag {path}: {_one_line(exc)}') from None
+
+
+def iter_raw(path: Path | str,
+             topics: Iterable[str] | None = None) -> Iterator[tuple[str, str, int, bytes]]:
+    """Yield ``(topic, msgtype, log time [ns], CDR bytes)`` in log-time order."""
+    path = Path(path)
+    reader = _reader(path)
+    try:
+        with reader:
+            wanted = set(topics) if topics is not None else None
+            connections = [c for c in reader.connections
+                           if wanted is None or c.topic in wanted]
+            if not connections:
+                return
+            for connection, timestamp, data in reader.messages(connections=connections):
+                yield connection.topic, connection.msgtype, int(timestamp), bytes(data)
+    except BagError:
+        raise
+    except GeneratorExit:
+        raise
+    except Exception as exc:
+        raise BagError(f'bag {path}: {_one_line(exc)}') from None
+
+
+def read_messages(path: Path | str,
+                  topics: Iterable[str] | None = None) -> Iterator[tuple[str, int, Any]]:
+    """Yield ``(topic, log time [ns], decoded rosbags message)`` in log-time order."""
+    store = typestore()
+    for topic, msgtype, timestamp, data in iter_raw(path, topics):
+        try:
+            message = store.deserialize_cdr(data, msgtype)
+        except Exception as exc:
+            raise BagError(f'bag {path}: cannot decode {topic} ({msgtype}): '
+                           f'{_one_line(exc)}') from None
+        yield topic, timestamp, message
+
+
+def read_topic(path: Path | str, topic: str) -> list[Any]:
+    """Return every decoded message of one ``topic``, in log-time order."""
+    return [message for _, _, message in read_messages(path, [topic])]

@@ -1,0 +1,198 @@
+"""
+``record OUTDIR TOPIC...``: write live topics into a rosbag2 MCAP bag (rosbags, version 9).
+
+Each message is stored as the serialised bytes received (no decoding), at its receive time on the
+node's clock (bag time under ``use_sim_time``). A topic's type is taken from ``--type
+TOPIC=pkg/msg/Name`` or, if not given, from the ROS graph once a publisher appears. SIGINT and
+SIGTERM stop the recording and close the bag properly (MCAP summary and ``metadata.yaml``), so
+every message already received is kept. When every topic is subscribed (and, with
+``--wait-publishers``, matched to a publisher) one line ``record: ready`` goes to stdout: a
+script can start its replay after reading it.
+
+Exit codes: 0 closed cleanly (also after SIGINT / SIGTERM), 1 the bag cannot be written or a type
+is unknown, 2 bad command line.
+"""
+
+import argparse
+import signal
+import sys
+import time
+
+from rubberfric_ros.bag import BagError
+
+PROG = 'record'
+
+
+class _Parser(argparse.ArgumentParser):
+    """Argument errors as one line and exit code 2."""
+
+    def error(self, message):
+        sys.stderr.write(f'{self.prog}: error: {message}\n')
+        raise SystemExit(2)
+
+
+def _type_spec(text: str) -> tuple[str, str]:
+    topic, sep, msgtype = text.partition('=')
+    if not sep or not topic or '/msg/' not in msgtype:
+        raise argparse.ArgumentTypeError(
+            f'expected TOPIC=pkg/msg/Type (e.g. /fl/friction=rubberfric_msgs/msg/'
+            f'FrictionEstimate), got {text!r}')
+    return topic, msgtype
+
+
+def _non_negative(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected a number, got {text!r}') from None
+    if not value >= 0 or value == float('inf'):
+        raise argparse.ArgumentTypeError(f'must be a finite number >= 0, got {text!r}')
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the command-line parser of ``record``."""
+    parser = _Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser.add_argument('outdir', help='bag folder to create (must not exist)')
+    parser.add_argument('topics', nargs='+', metavar='TOPIC', help='topics to record')
+    parser.add_argument('--type', dest='types', type=_type_spec, action='append', default=[],
+                        metavar='TOPIC=TYPE', help='type of a topic (else found in the graph)')
+    parser.add_argument('--qos', choices=('reliable', 'sensor_data'), default='reliable',
+                        help='subscription QoS (default reliable)')
+    parser.add_argument('--depth', type=int, default=1000,
+                        help='subscription queue depth (default 1000)')
+    parser.add_argument('--duration', type=_non_negative, default=0.0, metavar='S',
+                        help='stop after S seconds (default 0: until SIGINT / SIGTERM)')
+    parser.add_argument('--idle-timeout', type=_non_negative, default=0.0, metavar='S',
+                        help='stop S seconds after the last message, once one arrived '
+                             '(default 0: never)')
+    parser.add_argument('--wait-publishers', action='store_true',
+                        help='print "record: ready" only once every topic has a publisher')
+    parser.add_argument('--quiet', action='store_true', help='no summary line at the end')
+    return parser
+
+
+class _Stop:
+    """Set by SIGINT / SIGTERM; the spin loop checks it."""
+
+    def __init__(self) -> None:
+        self.signum = 0
+
+    def __call__(self, signum, frame) -> None:
+        self.signum = signum
+
+
+def run(args) -> int:
+    """Record as asked by the parsed ``args``; return the exit code."""
+    from rubberfric_ros.bag.msgdefs import typestore
+    from rubberfric_ros.bag.writer import BagWriter
+
+    topics = [t if t.startswith('/') else '/' + t for t in args.topics]
+    if len(set(topics)) != len(topics):
+        raise BagError('a topic is named twice')
+    types = {(t if t.startswith('/') else '/' + t): m for t, m in args.types}
+    known = typestore().types
+    for topic, msgtype in types.items():
+        if topic not in topics:
+            raise BagError(f'--type {topic}: not a recorded topic')
+        if msgtype not in known:
+            raise BagError(f'--type {topic}: unknown message type {msgtype}')
+
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+    from rclpy.signals import SignalHandlerOptions
+    from rubberfric_ros.bag.replay import message_class
+
+    writer = BagWriter(args.outdir, {'rubberfric.recorded_by': PROG})
+    writer.open()
+    stop = _Stop()
+    previous = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    count = 0
+    last_message = [0.0]
+    try:
+        rclpy.init(args=args.ros_args, signal_handler_options=SignalHandlerOptions.NO)
+        node = rclpy.create_node('record')
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        if args.qos == 'reliable':
+            qos = QoSProfile(depth=args.depth, reliability=ReliabilityPolicy.RELIABLE)
+        else:
+            qos = qos_profile_sensor_data
+        subscriptions = {}
+        clock = node.get_clock()
+
+        def make_callback(topic):
+            def callback(data: bytes) -> None:
+                nonlocal count
+                writer.write_raw(topic, clock.now().nanoseconds, data)
+                count += 1
+                last_message[0] = time.monotonic()
+            return callback
+
+        def subscribe(topic: str, msgtype: str) -> None:
+            if msgtype not in known:
+                raise BagError(f'{topic}: message type {msgtype} unknown to the bag writer')
+            writer.add_topic(topic, msgtype)
+            subscriptions[topic] = node.create_subscription(
+                message_class(msgtype), topic, make_callback(topic), qos, raw=True)
+
+        for topic in topics:
+            if topic in types:
+                subscribe(topic, types[topic])
+        started = time.monotonic()
+        ready = False
+        while not stop.signum:
+            if len(subscriptions) < len(topics):
+                graph = dict(node.get_topic_names_and_types())
+                for topic in topics:
+                    if topic not in subscriptions and graph.get(topic):
+                        subscribe(topic, graph[topic][0])
+            if not ready and len(subscriptions) == len(topics) and (
+                    not args.wait_publishers
+                    or all(s.get_publisher_count() > 0 for s in subscriptions.values())):
+                ready = True
+                print(f'{PROG}: ready', flush=True)
+            executor.spin_once(timeout_sec=0.02)
+            now = time.monotonic()
+            if args.duration and now - started >= args.duration:
+                break
+            if args.idle_timeout and count and now - last_message[0] >= args.idle_timeout:
+                break
+        # Take what is already queued in the middleware before closing.
+        for _ in range(100):
+            before = count
+            executor.spin_once(timeout_sec=0.0)
+            if count == before:
+                break
+        node.destroy_node()
+    except BaseException:
+        writer.close()
+        raise
+    finally:
+        if rclpy.ok():
+            rclpy.shutdown()
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+    writer.close()
+    if not args.quiet:
+        sys.stderr.write(f'{PROG}: wrote {count} messages on {len(writer.topics)} topics to '
+                         f'{args.outdir}\n')
+    return 0
+
+
+def main(argv=None) -> int:
+    """Console entry point ``record``."""
+    from rclpy.utilities import remove_ros_args
+    full = list(sys.argv if argv is None else [PROG] + list(argv))
+    args = build_parser().parse_args(remove_ros_args(full)[1:])
+    args.ros_args = full
+    try:
+        return run(args)
+    except BagError as exc:
+        sys.stderr.write(f'{PROG}: error: {exc}\n')
+        return 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
