@@ -46,7 +46,7 @@ $(DEPS_STAMP): requirements.txt constraints.txt tools/fix_ros_cmake_paths.py
 
 $(MSGS_STAMP): $(DEPS_STAMP) $(MSG_SOURCES)
 	@echo '== setup: building the rubberfric_msgs interface package into $(VENV)'
-	rm -rf build/rubberfric_msgs
+	rm -rf build/rubberfric_msgs && mkdir -p build
 	cmake -S msg_defs/rubberfric_msgs -B build/rubberfric_msgs -DCMAKE_INSTALL_PREFIX=$(VENV_ABS) \
 		-DPython3_EXECUTABLE=$(VENV_ABS)/bin/python -DBUILD_TESTING=OFF > build/msgs-configure.log 2>&1 \
 		|| { cat build/msgs-configure.log; exit 1; }

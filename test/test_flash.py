@@ -112,3 +112,19 @@ def test_property_flash_converges_finite_positive(e0, e1, tau, alpha, c, m, eps,
     assert np.all(np.isfinite(result.mu)) and np.all(result.mu > 0)
     assert np.all(np.isfinite(result.temperature)) and np.all(result.temperature >= t0)
     assert np.all(result.iterations >= 1)
+
+
+def test_robust_method_matches_relaxation_and_finishes_slow_points():
+    fast = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0, method='robust')
+    plain = flash_temperature(PAYNE, THESIS, SPEEDS, 0.08, SIGMA0)
+    np.testing.assert_allclose(fast.temperature, plain.temperature, atol=5e-6)
+    # glassy side of the loss peak: slope of T_new(T) near 1, E4 crawls
+    args = (PAYNE, THESIS, 3.22905, 0.00115549, SIGMA0, 253.15)
+    with pytest.raises(FlashConvergenceError):
+        flash_temperature(*args, max_iterations=100)
+    slow = flash_temperature(*args, max_iterations=100, method='robust')
+    assert int(slow.iterations) < 100
+    rise = temperature_rise(slow.mu, SIGMA0, 3.22905, 0.1 / 3.22905, ThermalProperties())
+    assert float(slow.temperature) == pytest.approx(253.15 + float(rise), abs=1e-6)
+    with pytest.raises(ValueError):
+        flash_temperature(PAYNE, THESIS, 1.0, 0.08, SIGMA0, method='newton')

@@ -52,11 +52,14 @@ def _shear_strain_scalar(material: LopezPamies, tau: float) -> float:
     # Pure-float Newton: the node calls this once per cycle and numpy overhead would dominate.
     terms = material._terms()
     hi = tau / material.mu0
+    for m, a in terms:
+        if a > 1.0:
+            hi = min(hi, (tau * 3.0 ** (a - 1.0) / m) ** (1.0 / (2.0 * a - 1.0)))
     if not material.is_stiffening:
         while _tau_f(terms, hi) < tau:
             hi = 2.0 * hi + 1.0
     lo, g = 0.0, hi
-    for _ in range(100):
+    for k in range(200):
         x = g * g / 3.0
         f = _tau_f(terms, g) - tau
         if f <= 0:
@@ -65,7 +68,7 @@ def _shear_strain_scalar(material: LopezPamies, tau: float) -> float:
             hi = g
         df = sum(m * (1.0 + x) ** (a - 2.0) * (1.0 + (2.0 * a - 1.0) * x) for m, a in terms)
         new = g - f / df
-        if not lo <= new <= hi:
+        if not lo <= new <= hi or k % 5 == 4:
             new = 0.5 * (lo + hi)
         if abs(new - g) <= 1e-14 * max(g, 1e-300):
             return new

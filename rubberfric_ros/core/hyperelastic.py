@@ -149,6 +149,10 @@ class LopezPamies:
         target = np.abs(t)
         lo = np.zeros_like(target)
         hi = target / self.mu0
+        for m, a in self._terms():
+            if a > 1.0:
+                # tau >= mu_r g (g^2/3)^(a-1): a much tighter bracket for strong stiffening.
+                hi = np.minimum(hi, (target * 3.0 ** (a - 1.0) / m) ** (1.0 / (2.0 * a - 1.0)))
         if not self.is_stiffening:
             # tau(g) <= mu0 g fails for softening laws: grow the bracket until it holds.
             for _ in range(200):
@@ -163,7 +167,7 @@ class LopezPamies:
 
 def _newton_bracketed(fun, dfun, lo, hi, x, rtol=1e-14, max_iter=100):
     """Solve fun(x) = 0 with fun(lo) <= 0 <= fun(hi), elementwise, Newton kept in the bracket."""
-    for _ in range(max_iter):
+    for k in range(max_iter):
         f = fun(x)
         lo = np.where(f <= 0, x, lo)
         hi = np.where(f >= 0, x, hi)
@@ -171,7 +175,8 @@ def _newton_bracketed(fun, dfun, lo, hi, x, rtol=1e-14, max_iter=100):
         with np.errstate(divide='ignore', invalid='ignore'):
             step = np.where(df > 0, f / df, np.inf)
         new = x - step
-        outside = ~((new >= lo) & (new <= hi))
+        # Every fifth step bisects, so slow Newton progress from far away stays bounded.
+        outside = ~((new >= lo) & (new <= hi)) | (k % 5 == 4)
         new = np.where(outside, 0.5 * (lo + hi), new)
         done = np.abs(new - x) <= rtol * np.maximum(np.abs(x), 1e-300)
         x = new
