@@ -27,8 +27,12 @@ __all__ = ['BrushResult', 'CombinedResult', 'ContactPatch', 'adhesion_strain_cap
            'breakaway', 'camber_force', 'combined_slip', 'linear_stiffness',
            'longitudinal_force', 'lateral_force', 'stress_profile']
 
-# Grid used to bracket the first breakaway root when tau(g)/g is not monotone increasing.
-_SCAN_POINTS = 64
+# Grid used to bracket the first breakaway root when tau(g)/g is not monotone increasing. For
+# softening laws the first crossing can sit very near the leading edge and be followed by a
+# dip (h = c phi(c u) - q (1 - u) rises with slope q, then falls), so the grid is geometric
+# there as well as uniform.
+_SCAN_GRID = np.unique(np.concatenate([[0.0], np.geomspace(1e-13, 1.0, 140),
+                                       np.linspace(0.0, 1.0, 65)]))
 # Gauss-Legendre rule for the camber stress (smooth on each segment between crossings).
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
 _TOL = 1e-15
@@ -180,7 +184,7 @@ def _newton_u(terms, c, q, lo, hi):
 
 def _scan_bracket(terms, c, q):
     # First sign change of h on a grid of u: the adhesion zone ends at the first crossing.
-    grid = np.linspace(0.0, 1.0, _SCAN_POINTS + 1)
+    grid = _SCAN_GRID
     h, _ = _h_and_slope(terms, c[..., None], q[..., None], grid)
     positive = h >= 0
     positive[..., -1] = True
@@ -200,11 +204,12 @@ def _solve_u_scalar(material, c, q):
         lo, hi = 0.0, min(1.0, 1.0 - c * mu0 / q)
     else:
         lo, hi = 0.0, 1.0
-        step = 1.0 / _SCAN_POINTS
-        for k in range(1, _SCAN_POINTS + 1):
-            if _h_scalar(terms, c, q, k * step)[0] >= 0:
-                lo, hi = (k - 1) * step, k * step
+        previous = 0.0
+        for point in _SCAN_GRID[1:].tolist():
+            if _h_scalar(terms, c, q, point)[0] >= 0:
+                lo, hi = previous, point
                 break
+            previous = point
     u = hi
     for _ in range(100):
         h, dh = _h_scalar(terms, c, q, u)
@@ -379,7 +384,9 @@ def _camber_crossings(material, kappa, q):
         mid = 0.5 * (lo + hi)
         below = material.secant_modulus(mid) < target
         # Stiffening: phi rises through the target; softening: it falls through it.
-        lo, hi = (np.where(below, mid, lo), np.where(below, hi, mid)) if stiff else             (np.where(below, lo, mid), np.where(below, mid, hi))
+        rising = below if stiff else ~below
+        lo = np.where(rising, mid, lo)
+        hi = np.where(rising, hi, mid)
     with np.errstate(divide='ignore', invalid='ignore'):
         s_star = np.where(kappa > 0, 0.5 * (lo + hi) / kappa, 0.25)
     mu0 = material.mu0
@@ -503,7 +510,8 @@ def _combined_scalar(material, patch, s, alpha, mu):
         - 1.5 * l * mu_fz * (u * (1.0 - u)) ** 2
     stiffness = linear_stiffness(material, patch)
     u_lin = max(0.0, 1.0 - stiffness * magnitude / (3.0 * mu_fz))
-    linear = stiffness * magnitude * u_lin ** 2 + mu_fz * (1.0 - 3.0 * u_lin ** 2 + 2.0 * u_lin ** 3)
+    linear = stiffness * magnitude * u_lin ** 2 \
+        + mu_fz * (1.0 - 3.0 * u_lin ** 2 + 2.0 * u_lin ** 3)
     cos_t, sin_t = s / magnitude, sa / magnitude
     return CombinedResult(np.asarray(force * cos_t), np.asarray(force * sin_t),
                           np.asarray(moment * sin_t), np.asarray(u), np.asarray(g_max),
