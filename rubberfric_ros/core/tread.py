@@ -28,7 +28,7 @@ from typing import Optional, Protocol
 
 import numpy as np
 
-__all__ = ['TreadProfile', 'TreadStatus', 'TreadResult', 'ShearMaterial', 'validate_profile',
+__all__ = ['TreadProfile', 'TreadStatus', 'ProfileResult', 'ShearMaterial', 'validate_profile',
            'analyse_profile', 'MIN_SLIDING_SAMPLES']
 
 # A sliding zone needs enough samples to tell the parabola of mu p from the adhesion line.
@@ -75,7 +75,7 @@ class TreadProfile:
 
 
 @dataclass(frozen=True)
-class TreadResult:
+class ProfileResult:
     """
     Result of one profile.
 
@@ -133,7 +133,7 @@ def _trapezoid(y: np.ndarray, dx: float) -> float:
 
 
 def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickness: float,
-                    width: float, normal_load: float, default_length: float) -> TreadResult:
+                    width: float, normal_load: float, default_length: float) -> ProfileResult:
     """
     Return the forces and friction estimate of one profile.
 
@@ -143,8 +143,8 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     reason = validate_profile(profile, default_length)
     length = profile.contact_length if profile.contact_length > 0.0 else default_length
     if reason is not None:
-        return TreadResult(TreadStatus.INVALID_INPUT, None, None, None, math.nan, math.nan,
-                           math.nan, 0, float(length), reason)
+        return ProfileResult(TreadStatus.INVALID_INPUT, None, None, None, math.nan, math.nan,
+                             math.nan, 0, float(length), reason)
     lon = np.asarray(profile.longitudinal, dtype=float)
     lat = np.asarray(profile.lateral, dtype=float)
     if lat.size == 0:
@@ -167,7 +167,7 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     mu, var, start, count, why = _sliding_fit(material, xi, gx, gy, g, tau, pressure,
                                               profile.variance / tread_thickness ** 2)
     status = TreadStatus.OK if count else TreadStatus.LOW_EXCITATION
-    return TreadResult(status, fx, fy, mz, mu, var, start, count, float(length), why)
+    return ProfileResult(status, fx, fy, mz, mu, var, start, count, float(length), why)
 
 
 def _sliding_fit(material: ShearMaterial, xi: np.ndarray, gx: np.ndarray, gy: np.ndarray,

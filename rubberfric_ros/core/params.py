@@ -1,0 +1,210 @@
+"""
+The estimator's parameters: one table of name, default, range and description (SI units).
+
+This table is the single place where defaults and ranges live. :class:`EstimatorConfig` takes its
+defaults from it, the node declares every ROS parameter (descriptor with description and range)
+from it, ``config/estimator.yaml`` is generated from it (:func:`estimator_yaml`) and a test
+checks the file against it. ROS names use dots (``lopez_pamies.mu1``); the matching Python
+attribute replaces the dot with an underscore (``lopez_pamies_mu1``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+from typing import Optional, Union
+
+__all__ = ['ParamSpec', 'PARAMETERS', 'PARAMETERS_BY_NAME', 'SLIDING_FRICTION_MODES',
+           'INPUT_QOS_MODES', 'FLASH_HEATING_MODES', 'attribute_name', 'check_value',
+           'estimator_yaml']
+
+Value = Union[float, int, str, bool]
+
+SLIDING_FRICTION_MODES = ('constant', 'heinrich_kluppel')
+INPUT_QOS_MODES = ('sensor_data', 'reliable')
+FLASH_HEATING_MODES = ('block', 'asperity', 'off')
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """
+    One parameter: ROS ``name``, ``default`` (its type is the parameter's type), range, text.
+
+    Numbers must lie in ``[minimum, maximum]``; strings in ``choices`` when given (an empty
+    ``choices`` means free text). ``group`` orders the YAML file and the docs; ``read_only``
+    parameters can only be set at start (they shape subscriptions).
+    """
+
+    name: str
+    default: Value
+    minimum: Optional[float]
+    maximum: Optional[float]
+    description: str
+    group: str
+    choices: tuple[str, ...] = ()
+    read_only: bool = False
+
+    @property
+    def attribute(self) -> str:
+        """Return the Python attribute name (dots replaced by underscores)."""
+        return attribute_name(self.name)
+
+    @property
+    def kind(self) -> type:
+        """Return the Python type of the value (float, int, str or bool)."""
+        return type(self.default)
+
+
+def attribute_name(name: str) -> str:
+    """Return the attribute name of ROS parameter ``name``."""
+    return name.replace('.', '_')
+
+
+def _f(name: str, default: float, minimum: float, maximum: float, description: str,
+       group: str) -> ParamSpec:
+    return ParamSpec(name, float(default), float(minimum), float(maximum), description, group)
+
+
+def _s(name: str, default: str, description: str, group: str, choices: tuple[str, ...] = (),
+       read_only: bool = False) -> ParamSpec:
+    return ParamSpec(name, default, None, None, description, group, choices, read_only)
+
+
+PARAMETERS: tuple[ParamSpec, ...] = (
+    # Inputs, frames and timing.
+    _s('wheel_joint', 'wheel', 'joint name of this wheel in the wheel_speed JointState',
+       'inputs'),
+    _s('steering_joint', '', 'joint name of the road-wheel angle in the steering JointState; '
+       'empty = a wheel that does not steer (angle 0)', 'inputs'),
+    _s('tire_frame', 'tire', 'header.frame_id of every output (x along the wheel heading, '
+       'y left, z up)', 'inputs'),
+    _s('input_qos', 'sensor_data', 'QoS of the input subscriptions: sensor_data (best effort) '
+       'or reliable; read-only after start', 'inputs', INPUT_QOS_MODES, read_only=True),
+    _f('max_input_age', 0.05, 0.0, 10.0, 'oldest vehicle_velocity / steering sample used, '
+       'relative to the wheel-speed stamp [s]', 'inputs'),
+    _f('min_speed', 0.5, 0.0, 50.0, 'wheel-centre speed below which slip is undefined '
+       '(status LOW_SPEED, no wrench) [m/s]', 'inputs'),
+    _f('diagnostics_period', 1.0, 0.05, 60.0, 'period of the /diagnostics message [s]',
+       'inputs'),
+    # Wheel geometry.
+    _f('wheel_x', 0.0, -20.0, 20.0, 'wheel centre x in base_link (+ forward) [m]', 'wheel'),
+    _f('wheel_y', 0.0, -20.0, 20.0, 'wheel centre y in base_link (+ left) [m]', 'wheel'),
+    _f('effective_radius', 0.3, 0.01, 5.0, 'effective rolling radius R_e, V_c = omega R_e [m]',
+       'wheel'),
+    # Tire and contact patch (thesis Table 1 by default).
+    _f('normal_load', 1962.0, 1.0, 1.0e6, 'normal load Fz [N]', 'tire'),
+    _f('contact_length', 0.10, 0.001, 2.0, 'contact-patch length l [m]', 'tire'),
+    _f('contact_width', 0.16, 0.001, 2.0, 'contact-patch width w [m]', 'tire'),
+    _f('tread_thickness', 0.008, 0.0005, 0.2, 'undeformed tread thickness L0 [m]', 'tire'),
+    _f('camber', 0.0, -0.5, 0.5, 'camber angle gamma [rad]', 'tire'),
+    _s('sliding_friction', 'constant', 'sliding-zone friction of the brush model: constant '
+       '(mu) or heinrich_kluppel (mu_adhesion + mu_H at the sliding speed)', 'tire',
+       SLIDING_FRICTION_MODES),
+    _f('mu', 1.241, 0.01, 10.0, 'sliding friction coefficient when sliding_friction = '
+       'constant [-]', 'tire'),
+    _f('mu_adhesion', 1.15, 0.0, 10.0, 'adhesion part of the friction, added to mu_H when '
+       'sliding_friction = heinrich_kluppel [-] (illustrative default)', 'tire'),
+    # Rubber: Lopez-Pamies shear law (filled tread, illustrative: 3 x Treloar NR).
+    _f('lopez_pamies.mu1', 0.8097e6, 0.0, 1.0e9, 'Lopez-Pamies modulus mu_1 [Pa]', 'rubber'),
+    _f('lopez_pamies.mu2', 5.313e1, 0.0, 1.0e9, 'Lopez-Pamies modulus mu_2 [Pa]', 'rubber'),
+    _f('lopez_pamies.alpha1', 1.08, 0.5001, 50.0, 'Lopez-Pamies exponent alpha_1 [-]',
+       'rubber'),
+    _f('lopez_pamies.alpha2', 4.40, 0.5001, 50.0, 'Lopez-Pamies exponent alpha_2 [-]',
+       'rubber'),
+    # Viscoelastic: fractional SLS with the Payne amplitude law (illustrative set).
+    _f('payne.E0', 3.0e6, 1.0, 1.0e11, 'relaxed modulus E0 [Pa]', 'viscoelastic'),
+    _f('payne.E1', 8.0e6, 1.0, 1.0e11, 'relaxation strength E1 [Pa]', 'viscoelastic'),
+    _f('payne.tau', 1.0, 1.0e-12, 1.0e6, 'relaxation time tau at the reference temperature '
+       '[s]', 'viscoelastic'),
+    _f('payne.alpha', 0.5, 0.01, 1.0, 'fractional order alpha [-]', 'viscoelastic'),
+    _f('payne.c', 750.0, 0.0, 1.0e9, 'Payne amplitude coefficient c_p [-]', 'viscoelastic'),
+    _f('payne.m', 0.9, 0.01, 10.0, 'Payne amplitude exponent m [-]', 'viscoelastic'),
+    # Road surface and excitation.
+    _f('surface.wavelength', 0.82e-3, 1.0e-7, 1.0, 'sinusoid wavelength lambda [m]',
+       'surface'),
+    _f('surface.amplitude', 0.2e-3, 1.0e-8, 0.1, 'sinusoid amplitude h (= <z_p>) [m]',
+       'surface'),
+    _f('strain_amplitude', 0.08, 1.0e-4, 1.0, 'excitation strain amplitude eps0 for the '
+       'Payne effect [-]', 'surface'),
+    _f('normal_stress', 2.0e5, 1.0, 1.0e9, 'nominal contact pressure sigma0 of the hysteresis '
+       'friction [Pa]', 'surface'),
+    # Thermal and WLF.
+    _f('temperature', 293.15, 150.0, 500.0, 'background rubber temperature T0 [K]',
+       'thermal'),
+    _s('flash_heating', 'block', 'flash temperature: block (heating time d / v), asperity '
+       '(lambda / (2 v)) or off (mu_H at T0)', 'thermal', FLASH_HEATING_MODES),
+    _f('sliding_distance', 0.0, 0.0, 100.0, 'sliding distance d of block heating; 0 = the '
+       'contact length [m]', 'thermal'),
+    _f('thermal.conductivity', 0.25, 1.0e-3, 100.0, 'rubber thermal conductivity kappa '
+       '[W/(m K)]', 'thermal'),
+    _f('thermal.density', 1100.0, 1.0, 1.0e5, 'rubber density rho [kg/m^3]', 'thermal'),
+    _f('thermal.heat_capacity', 1800.0, 1.0, 1.0e5, 'rubber heat capacity c_p [J/(kg K)]',
+       'thermal'),
+    _f('wlf.c1', 6.355254237288136, 0.01, 1000.0, 'WLF constant C1 about the reference '
+       'temperature [-]', 'thermal'),
+    _f('wlf.c2', 141.6, 0.01, 1000.0, 'WLF constant C2 about the reference temperature [K]',
+       'thermal'),
+    _f('wlf.reference_temperature', 293.15, 150.0, 500.0, 'DMA reference temperature T_ref '
+       'of the viscoelastic constants [K]', 'thermal'),
+)
+
+PARAMETERS_BY_NAME: dict[str, ParamSpec] = {spec.name: spec for spec in PARAMETERS}
+
+
+def check_value(spec: ParamSpec, value: object) -> Optional[str]:
+    """Return why ``value`` is not acceptable for ``spec`` (None when it is)."""
+    if spec.kind is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return f'{spec.name} must be a number, got {value!r}'
+        number = float(value)
+        if not math.isfinite(number):
+            return f'{spec.name} must be finite, got {value!r}'
+        if spec.minimum is not None and number < spec.minimum or \
+                spec.maximum is not None and number > spec.maximum:
+            return (f'{spec.name} = {number!r} is outside [{spec.minimum:g}, {spec.maximum:g}] '
+                    f'({spec.description})')
+        return None
+    if not isinstance(value, spec.kind):
+        return f'{spec.name} must be a {spec.kind.__name__}, got {value!r}'
+    if spec.choices and value not in spec.choices:
+        return f'{spec.name} = {value!r} is not one of {", ".join(spec.choices)}'
+    return None
+
+
+def _yaml_value(value: Value) -> str:
+    if isinstance(value, str):
+        return f"'{value}'"
+    if isinstance(value, bool):
+        return 'true' if value else 'false'
+    return repr(value)
+
+
+def estimator_yaml() -> str:
+    """Return config/estimator.yaml: every parameter and its default, units in comments."""
+    lines = ['# rubberfric_ros estimator: every parameter with its default (SI units).',
+             '# Generated from rubberfric_ros/core/params.py (PARAMETERS); '
+             'test_estimator.py checks it.',
+             '# Ranges are enforced at start and on every live set_parameters.',
+             '/**:', '  ros__parameters:']
+    group = None
+    prefix = ''
+    for spec in PARAMETERS:
+        if spec.group != group:
+            group = spec.group
+            lines.append(f'    # --- {group}')
+        head, _, leaf = spec.name.rpartition('.')
+        # Dotted names as nested maps: the form every rcl params-file parser reads.
+        if head != prefix:
+            prefix = head
+            if head:
+                lines.append(f'    {head}:')
+        indent = '      ' if head else '    '
+        if spec.kind is float:
+            limits = f'; range [{spec.minimum:g}, {spec.maximum:g}]'
+        elif spec.choices:
+            limits = f'; one of: {", ".join(spec.choices)}'
+        else:
+            limits = ''
+        lines.append(f'{indent}# {spec.description}{limits}')
+        lines.append(f'{indent}{leaf}: {_yaml_value(spec.default)}')
+    return '\n'.join(lines) + '\n'

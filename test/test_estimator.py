@@ -1,0 +1,250 @@
+"""The per-cycle estimator without ROS: parameter table, statuses, signs, physics wiring."""
+
+from dataclasses import fields
+import math
+
+from conftest import REPO_ROOT
+import numpy as np
+import pytest
+from rubberfric_ros.core.brush import combined_slip
+from rubberfric_ros.core.estimator import EstimatorConfig, Status, SteeringSample, \
+    TireEstimator, TreadProfile, VelocitySample
+from rubberfric_ros.core.flash import flash_temperature
+from rubberfric_ros.core.kinematics import slip_state, wheel_frame_velocity
+from rubberfric_ros.core.params import estimator_yaml, PARAMETERS
+import yaml
+
+R = 0.3
+
+
+def forward(speed=20.0, stamp=0.0, vy=0.0, yaw_rate=0.0):
+    """Return a velocity sample of the body moving forward at ``speed`` [m/s]."""
+    return VelocitySample(stamp, speed, vy, yaw_rate)
+
+
+def omega(circumferential_speed):
+    """Return the wheel spin rate [rad/s] for a tread speed [m/s]."""
+    return circumferential_speed / R
+
+
+@pytest.fixture(scope='module')
+def estimator():
+    return TireEstimator()
+
+
+def test_config_fields_are_the_parameter_table():
+    names = [f.name for f in fields(EstimatorConfig)]
+    assert names == [spec.attribute for spec in PARAMETERS]
+    config = EstimatorConfig()
+    for spec in PARAMETERS:
+        assert getattr(config, spec.attribute) == spec.default
+        assert isinstance(getattr(config, spec.attribute), spec.kind)
+        assert spec.description and (spec.kind is not float or spec.minimum <= spec.default
+                                     <= spec.maximum)
+
+
+def flatten(tree, prefix=''):
+    out = {}
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            out.update(flatten(value, f'{prefix}{key}.'))
+        else:
+            out[prefix + key] = value
+    return out
+
+
+def test_config_yaml_holds_every_parameter_with_its_default():
+    text = (REPO_ROOT / 'config' / 'estimator.yaml').read_text()
+    assert text == estimator_yaml(), 'regenerate config/estimator.yaml from params.py'
+    values = flatten(yaml.safe_load(text)['/**']['ros__parameters'])
+    assert values == {spec.name: spec.default for spec in PARAMETERS}
+
+
+@pytest.mark.parametrize('name, value, words', [
+    ('mu', 20.0, 'outside'),
+    ('min_speed', -1.0, 'outside'),
+    ('contact_length', math.nan, 'finite'),
+    ('sliding_friction', 'magic', 'not one of'),
+    ('input_qos', 'fast', 'not one of'),
+    ('tread_thickness', 'thick', 'number'),
+    ('wheel_joint', 3, 'str'),
+])
+def test_out_of_range_values_are_refused_with_a_reason(name, value, words):
+    config = EstimatorConfig().with_parameters({name: value})
+    reason = config.validate()
+    assert reason is not None and words in reason and name in reason
+    with pytest.raises(ValueError, match=name):
+        TireEstimator(config)
+
+
+def test_cross_checks_from_the_models():
+    config = EstimatorConfig().with_parameters({'lopez_pamies.mu1': 0.0,
+                                                'lopez_pamies.mu2': 0.0})
+    assert 'mu1 + mu2' in config.validate()
+    cold = EstimatorConfig().with_parameters({'temperature': 150.0})
+    assert 'singular' in cold.validate()
+
+
+def test_unknown_parameter_name_is_an_error():
+    with pytest.raises(ValueError, match='unknown estimator parameter'):
+        EstimatorConfig.from_parameters({'mu_peak': 1.0})
+
+
+def test_braking_gives_negative_fx_and_slip(estimator):
+    result = estimator.cycle(0.01, omega(18.0), forward(20.0))
+    assert result.status == Status.OK and result.reason == ''
+    assert result.friction.slip_ratio == pytest.approx(-0.1)
+    assert result.wrench.fx < 0.0
+    assert result.wrench.fz == 1962.0
+    assert result.friction.sliding_velocity == pytest.approx(2.0)
+
+
+def test_traction_gives_positive_fx(estimator):
+    result = estimator.cycle(0.01, omega(20.4), forward(20.0))
+    assert result.friction.slip_ratio > 0.0 and result.wrench.fx > 0.0
+    assert 0.0 < result.friction.adhesion_fraction < 1.0
+    assert result.friction.mu_utilized == pytest.approx(result.wrench.fx / 1962.0)
+
+
+def test_steering_left_gives_positive_alpha_fy_and_negative_mz():
+    est = TireEstimator(EstimatorConfig(steering_joint='steer'))
+    steer = SteeringSample(0.0, math.radians(1.0))
+    result = est.cycle(0.01, omega(20.0), forward(20.0), steer)
+    assert result.status == Status.OK
+    assert result.friction.slip_angle == pytest.approx(math.radians(1.0))
+    assert result.wrench.fy > 0.0
+    assert result.wrench.mz < 0.0
+
+
+def test_cycle_equals_the_core_models_for_the_same_inputs():
+    config = EstimatorConfig(steering_joint='steer', wheel_x=1.3, wheel_y=0.8)
+    est = TireEstimator(config)
+    velocity = VelocitySample(0.0, 15.0, 0.3, 0.2)
+    steer = SteeringSample(0.0, 0.03)
+    result = est.cycle(0.01, omega(14.5), velocity, steer)
+    v_long, v_lat = wheel_frame_velocity(15.0, 0.3, 0.2, 1.3, 0.8, 0.03)
+    slip = slip_state(v_long, v_lat, omega(14.5), R, 0.5)
+    expected = combined_slip(config.material(), config.patch(), float(slip.slip_ratio),
+                             float(slip.slip_angle), mu=config.mu)
+    assert result.friction.slip_ratio == pytest.approx(float(slip.slip_ratio), rel=1e-12)
+    assert result.friction.slip_angle == pytest.approx(float(slip.slip_angle), rel=1e-12)
+    assert result.wrench.fx == pytest.approx(float(expected.fx), rel=1e-12)
+    assert result.wrench.fy == pytest.approx(float(expected.fy), rel=1e-12)
+    assert result.wrench.mz == pytest.approx(float(expected.mz), rel=1e-12)
+    assert result.friction.adhesion_fraction == pytest.approx(float(expected.adhesion_fraction))
+
+
+def test_hysteresis_friction_and_flash_temperature_match_physics_reference(estimator):
+    # Sliding speed exactly 1 m/s; physics.md F: T(8 %) = 300.1 K, mu = 0.068 with d = l.
+    result = estimator.cycle(0.01, omega(19.0), forward(20.0))
+    assert result.friction.sliding_velocity == pytest.approx(1.0)
+    assert result.friction.mu_hysteresis == pytest.approx(0.068, abs=5e-4)
+    assert result.friction.flash_temperature == pytest.approx(300.1, abs=0.05)
+    config = estimator.config
+    oracle = flash_temperature(config.viscoelastic(), config.surface(), 1.0, 0.08, 2e5, 293.15,
+                               config.wlf(), config.thermal(), 0.1)
+    assert result.friction.mu_hysteresis == pytest.approx(float(oracle.mu), rel=1e-3)
+
+
+def test_heinrich_kluppel_mode_uses_mu_adhesion_plus_mu_h():
+    est = TireEstimator(EstimatorConfig(sliding_friction='heinrich_kluppel', mu_adhesion=1.0))
+    result = est.cycle(0.01, omega(16.0), forward(20.0))
+    mu_slide = 1.0 + result.friction.mu_hysteresis
+    assert result.friction.mu_peak == pytest.approx(mu_slide)
+    # Fully sliding at this slip: |Fx| = mu Fz.
+    assert result.friction.adhesion_fraction == 0.0
+    assert result.wrench.fx == pytest.approx(-mu_slide * 1962.0, rel=1e-9)
+    constant = TireEstimator().cycle(0.01, omega(16.0), forward(20.0))
+    assert constant.wrench.fx == pytest.approx(-1.241 * 1962.0, rel=1e-9)
+
+
+def test_stale_missing_and_future_inputs(estimator):
+    assert estimator.cycle(1.0, omega(20.0), None).status == Status.STALE_INPUT
+    stale = estimator.cycle(1.0, omega(20.0), forward(stamp=0.9))
+    assert stale.status == Status.STALE_INPUT and stale.wrench is None
+    assert 'old' in stale.reason
+    ahead = estimator.cycle(1.0, omega(20.0), forward(stamp=1.1))
+    assert ahead.status == Status.STALE_INPUT and 'ahead' in ahead.reason
+    edge = estimator.cycle(1.0, omega(20.0), forward(stamp=0.96))
+    assert edge.status == Status.OK
+    assert math.isnan(stale.friction.slip_ratio)
+    assert stale.friction.normal_load == 1962.0
+
+
+def test_stale_steering_only_matters_for_a_steered_wheel():
+    steered = TireEstimator(EstimatorConfig(steering_joint='steer'))
+    old = SteeringSample(0.0, 0.0)
+    assert steered.cycle(1.0, omega(20.0), forward(stamp=1.0), old).status \
+        == Status.STALE_INPUT
+    assert steered.cycle(1.0, omega(20.0), forward(stamp=1.0), None).status \
+        == Status.STALE_INPUT
+    fixed = TireEstimator()
+    assert fixed.cycle(1.0, omega(20.0), forward(stamp=1.0), old).status == Status.OK
+
+
+@pytest.mark.parametrize('wheel, velocity, steer', [
+    (math.nan, forward(), SteeringSample(0.0, 0.0)),
+    (math.inf, forward(), SteeringSample(0.0, 0.0)),
+    (omega(20.0), VelocitySample(0.0, math.nan, 0.0, 0.0), SteeringSample(0.0, 0.0)),
+    (omega(20.0), VelocitySample(0.0, 20.0, 0.0, math.inf), SteeringSample(0.0, 0.0)),
+    (omega(20.0), forward(), SteeringSample(0.0, math.nan)),
+    (omega(20.0), VelocitySample(0.0, 20.0, 0.0, 0.0, 'bad message'), None),
+    (omega(20.0), forward(), SteeringSample(0.0, 0.0, 'unknown joint')),
+])
+def test_non_finite_or_flagged_input_is_invalid(wheel, velocity, steer):
+    est = TireEstimator(EstimatorConfig(steering_joint='steer'))
+    result = est.cycle(0.01, wheel, velocity, steer)
+    assert result.status == Status.INVALID_INPUT
+    assert result.wrench is None and result.reason
+    # The estimator keeps working on the next good input.
+    assert est.cycle(0.01, omega(20.0), forward(), SteeringSample(0.0, 0.0)).status == Status.OK
+
+
+def test_invalid_helper_for_unreadable_messages(estimator):
+    result = estimator.invalid(2.0, 'wheel_joint missing')
+    assert result.status == Status.INVALID_INPUT and result.reason == 'wheel_joint missing'
+    assert result.stamp == 2.0
+
+
+def test_low_speed_has_no_wrench_but_finite_slip(estimator):
+    result = estimator.cycle(0.01, omega(0.2), forward(0.3))
+    assert result.status == Status.LOW_SPEED and result.wrench is None
+    assert math.isfinite(result.friction.slip_ratio)
+    assert 'min_speed' in result.reason
+
+
+def test_staged_config_applies_at_next_cycle_and_rebuilds_table_only_when_needed():
+    est = TireEstimator()
+    assert est.table_builds == 1
+    before = est.cycle(0.01, omega(20.4), forward())
+    assert est.stage(est.config.with_parameters({'tread_thickness': 0.016})) is None
+    assert est.table_builds == 1
+    assert est.config.tread_thickness == 0.008
+    after = est.cycle(0.01, omega(20.4), forward())
+    assert est.config.tread_thickness == 0.016
+    # A thicker tread is softer: less force at the same small slip.
+    assert 0.0 < after.wrench.fx < before.wrench.fx
+    assert est.stage(est.config.with_parameters({'temperature': 313.15})) is None
+    assert est.table_builds == 2
+    assert 'outside' in est.stage(est.config.with_parameters({'normal_load': -1.0}))
+    assert est.config.normal_load == 1962.0
+
+
+def test_tread_pass_sets_mu_tread_for_later_cycles():
+    est = TireEstimator()
+    xi = np.linspace(0.0, 0.1, 101)
+    material = est.config.material()
+    pressure = 4.0 * (1.5 * 1962.0 / (0.16 * 0.1)) * (xi / 0.1) * (1.0 - xi / 0.1)
+    # Full sliding at mu = 0.9: the strain carries mu p everywhere.
+    lon = 0.008 * material.shear_strain(0.9 * pressure)
+    profile = TreadProfile(0.1, 0.0, 0.001, lon, np.zeros(0), 1e-12)
+    tread = est.tread(3.0, profile)
+    assert tread.status == Status.OK and tread.friction.mu_tread == pytest.approx(0.9)
+    assert tread.wrench.fx == pytest.approx(0.9 * 1962.0, rel=1e-3)
+    assert est.cycle(0.01, omega(20.0), forward()).friction.mu_tread == pytest.approx(0.9)
+    bad = est.tread(3.1, TreadProfile(0.1, 0.0, 0.0, lon, np.zeros(0), 0.0))
+    assert bad.status == Status.INVALID_INPUT and bad.wrench is None
+    assert 'x_increment' in bad.reason
+    assert est.cycle(0.01, omega(20.0), forward()).friction.mu_tread == pytest.approx(0.9)
+    flat = est.tread(3.2, TreadProfile(0.1, 0.0, 0.001, np.zeros(101), np.zeros(0), 0.0))
+    assert flat.status == Status.LOW_EXCITATION and math.isnan(flat.friction.mu_tread)
