@@ -36,6 +36,7 @@ _SCAN_GRID = np.unique(np.concatenate([[0.0], np.geomspace(1e-13, 1.0, 140),
 # Gauss-Legendre rule for the camber stress (smooth on each segment between crossings).
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
 _TOL = 1e-15
+_TINY_SLIP = 1e-100
 # Large arrays of slip with one friction value use an interpolated breakaway table.
 _TABLE_MIN_SIZE = 4096
 _TABLE_NODES = 1024
@@ -263,6 +264,8 @@ def _adhesion_moment(material, patch, c, u):
 def _pure(material, patch, slip, mu, stiffness, with_moment=True):
     """Shared longitudinal/lateral evaluation for a slip magnitude; returns F, Mz, u, ratio."""
     fz, l = patch.normal_load, patch.length
+    # Slips below 1e-100 would underflow c^2 below; their forces are zero to round-off anyway.
+    slip = np.where(slip < _TINY_SLIP, 0.0, slip)
     c = slip * (l / patch.tread_thickness)
     u = _solve_u(material, c, 4.0 * mu * patch.mean_pressure)
     mu_fz = mu * fz
@@ -486,6 +489,8 @@ def _combined_scalar(material, patch, s, alpha, mu):
         raise ValueError(f'mu must be > 0, got {mu!r}')
     sa = math.tan(alpha) * (1.0 - s if s > 0 else 1.0)
     magnitude = math.hypot(s, sa)
+    if magnitude < _TINY_SLIP:
+        s = sa = magnitude = 0.0
     fz, w, l = patch.normal_load, patch.width, patch.length
     p_m = patch.mean_pressure
     g_max = _strain_cap_cached(material, mu * p_m)
