@@ -108,7 +108,7 @@ def test_invalid_arguments(kwargs):
        eps=st.floats(1e-3, 0.3), t0=st.floats(253.15, 353.15), sigma0=st.floats(5e4, 5e5))
 def test_property_flash_converges_finite_positive(e0, e1, tau, alpha, c, m, eps, t0, sigma0):
     mat = PayneFSLS(e0, e1, tau, alpha, c, m)
-    result = flash_temperature(mat, THESIS, SPEEDS, eps, sigma0, t0, max_iterations=3000)
+    result = flash_temperature(mat, THESIS, SPEEDS, eps, sigma0, t0, method='robust')
     assert np.all(np.isfinite(result.mu)) and np.all(result.mu > 0)
     assert np.all(np.isfinite(result.temperature)) and np.all(result.temperature >= t0)
     assert np.all(result.iterations >= 1)
