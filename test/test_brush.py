@@ -1,18 +1,21 @@
-"""Modified brush model (physics.md B4-B8, F): closed forms against quadrature, linear limit,
-the reference table, thesis trends, sign conventions and property tests."""
+"""
+Modified brush model (physics.md B4-B8, F).
+
+Closed forms against quadrature, the linear limit, the reference table, thesis trends, sign
+conventions and property tests.
+"""
 
 import math
 
-import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.integrate import quad
-from scipy.optimize import brentq
-
+import numpy as np
+import pytest
 from rubberfric_ros.core import brush, gim
 from rubberfric_ros.core.brush import ContactPatch
 from rubberfric_ros.core.hyperelastic import LopezPamies
+from scipy.integrate import quad
+from scipy.optimize import brentq
 
 FILLED = LopezPamies(0.8097e6, 5.313e-5 * 1e6, 1.08, 4.40)
 TRELOAR = LopezPamies(0.2699e6, 1.771e-5 * 1e6, 1.08, 4.40)
@@ -31,12 +34,12 @@ def _patch(l0, base=TABLE1):
 
 def _first_crossing(mat, patch, slip):
     """Breakaway xi_b [m] by a dense scan and brentq: independent of brush._solve_u."""
-    l, q = patch.length, patch.mu * 4 * patch.mean_pressure
+    length, q = patch.length, patch.mu * 4 * patch.mean_pressure
 
     def excess(xi):
         return float(mat.shear_stress(slip * xi / patch.tread_thickness)) \
-            - q * (xi / l) * (1 - xi / l)
-    grid = np.linspace(l * 1e-9, l, 4001)
+            - q * (xi / length) * (1 - xi / length)
+    grid = np.linspace(length * 1e-9, length, 4001)
     values = np.array([excess(x) for x in grid])
     if values[0] >= 0:
         return 0.0
@@ -45,16 +48,16 @@ def _first_crossing(mat, patch, slip):
 
 
 def _quad_patch(mat, patch, slip, lever=False):
-    """w int sigma(xi) [(l/2 - xi)] dxi with the B5 stress, by adaptive quadrature."""
-    l, q = patch.length, patch.mu * 4 * patch.mean_pressure
+    """Integrate w sigma(xi) [(l/2 - xi)] dxi with the B5 stress, by adaptive quadrature."""
+    length, q = patch.length, patch.mu * 4 * patch.mean_pressure
     xi_b = _first_crossing(mat, patch, slip)
-    arm = (lambda xi: l / 2 - xi) if lever else (lambda xi: 1.0)
+    arm = (lambda xi: length / 2 - xi) if lever else (lambda xi: 1.0)
     stick = quad(lambda xi: float(mat.shear_stress(slip * xi / patch.tread_thickness))
                  * arm(xi), 0, xi_b, epsabs=0, epsrel=1e-12)[0] if xi_b > 0 else 0.0
     # The sliding moment over the whole patch is zero, so an absolute floor is needed.
-    slide = quad(lambda xi: q * (xi / l) * (1 - xi / l) * arm(xi), xi_b, l,
-                 epsabs=1e-13 * q * l * l, epsrel=1e-12)[0]
-    return patch.width * (stick + slide), xi_b / l
+    slide = quad(lambda xi: q * (xi / length) * (1 - xi / length) * arm(xi), xi_b, length,
+                 epsabs=1e-13 * q * length * length, epsrel=1e-12)[0]
+    return patch.width * (stick + slide), xi_b / length
 
 
 # --- closed forms against quadrature -------------------------------------------------------
@@ -85,13 +88,13 @@ def test_lateral_force_and_moment_match_quadrature(mat, alpha_deg):
 def test_camber_force_matches_quadrature(mat, gamma_deg):
     patch = TABLE3
     gamma = math.radians(gamma_deg)
-    l, q = patch.length, patch.mu * 4 * patch.mean_pressure
+    length, q = patch.length, patch.mu * 4 * patch.mean_pressure
 
     def sigma(xi):
-        y_g = xi * (l - xi) * math.sin(gamma) / (2 * patch.radius)
+        y_g = xi * (length - xi) * math.sin(gamma) / (2 * patch.radius)
         return min(float(mat.shear_stress(y_g / patch.tread_thickness)),
-                   q * (xi / l) * (1 - xi / l))
-    direct = patch.width * quad(sigma, 0, l, limit=400, epsabs=0, epsrel=1e-12)[0]
+                   q * (xi / length) * (1 - xi / length))
+    direct = patch.width * quad(sigma, 0, length, limit=400, epsabs=0, epsrel=1e-12)[0]
     r = brush.camber_force(mat, patch, gamma)
     assert float(r.force) == pytest.approx(direct, rel=1e-8)
     assert float(brush.camber_force(mat, patch, -gamma).force) == pytest.approx(-direct,
@@ -119,10 +122,10 @@ def test_combined_camber_is_adhesion_zone_camber_stress():
     s, alpha, gamma = 0.02, 0.01, math.radians(3)
     r = brush.combined_slip(FILLED, TABLE3, s, alpha, camber=gamma)
     no_camber = brush.combined_slip(FILLED, TABLE3, s, alpha)
-    patch, l = TABLE3, TABLE3.length
-    xi_b = float(r.adhesion_fraction) * l
+    patch, length = TABLE3, TABLE3.length
+    xi_b = float(r.adhesion_fraction) * length
     direct = patch.width * quad(lambda xi: float(FILLED.shear_stress(
-        xi * (l - xi) * math.sin(gamma) / (2 * patch.radius * patch.tread_thickness))),
+        xi * (length - xi) * math.sin(gamma) / (2 * patch.radius * patch.tread_thickness))),
         0, xi_b, epsabs=0, epsrel=1e-12)[0]
     assert float(r.fy - no_camber.fy) == pytest.approx(direct, rel=1e-9)
     assert float(r.fx) == pytest.approx(float(no_camber.fx), rel=1e-14)

@@ -4,11 +4,10 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import quad
-from scipy.optimize import brentq
-
 from rubberfric_ros.core import gim
 from rubberfric_ros.core.gim import ContactPatch
+from scipy.integrate import quad
+from scipy.optimize import brentq
 
 PATCH = ContactPatch(normal_load=1962.0, mu=1.241, width=0.16, length=0.10,
                      tread_thickness=0.008)
@@ -16,18 +15,21 @@ K_S = 0.8097e6 * 0.16 * 0.10 ** 2 / (2 * 0.008)
 
 
 def _quad_stress(patch, k, slip, lever=False):
-    """w int min(k S xi, mu p(xi)) [(l/2 - xi)] dxi: linear bristles, independent of A4-A8."""
-    l, p_m = patch.length, patch.mean_pressure
+    """Integrate w min(k S xi, mu p(xi)) [(l/2 - xi)] dxi: linear bristles, not A4-A8."""
+    length, p_m = patch.length, patch.mean_pressure
 
     def sigma(xi):
         stick = k * slip * xi
-        slide = patch.mu * 4 * p_m * (xi / l) * (1 - xi / l)
-        return min(stick, slide) * ((l / 2 - xi) if lever else 1.0)
+        slide = patch.mu * 4 * p_m * (xi / length) * (1 - xi / length)
+        return min(stick, slide) * ((length / 2 - xi) if lever else 1.0)
     # Split at the kink, found numerically (not from A4), so quad meets its tolerance.
-    f = lambda xi: k * slip * xi - patch.mu * 4 * p_m * (xi / l) * (1 - xi / l)  # noqa: E731
-    kink = [brentq(f, 1e-12 * l, l)] if f(1e-12 * l) < 0 else []
-    return patch.width * sum(quad(sigma, a, b, epsabs=0, epsrel=1e-12)[0]
-                             for a, b in zip([0.0] + kink, kink + [l]))
+
+    def f(xi):
+        return k * slip * xi - patch.mu * 4 * p_m * (xi / length) * (1 - xi / length)
+    kink = [brentq(f, 1e-12 * length, length)] if f(1e-12 * length) < 0 else []
+    floor = 1e-13 * patch.mu * p_m * length ** 2
+    return patch.width * sum(quad(sigma, a, b, epsabs=floor, epsrel=1e-12)[0]
+                             for a, b in zip([0.0] + kink, kink + [length]))
 
 
 def test_stiffness_conversion_is_eq_4_2():
@@ -114,7 +116,8 @@ def test_slip_outside_range_is_rejected(bad):
 
 @pytest.mark.parametrize('field', ['normal_load', 'mu', 'width', 'length', 'tread_thickness'])
 def test_patch_rejects_non_positive_values(field):
-    values = dict(normal_load=1962.0, mu=1.0, width=0.16, length=0.1, tread_thickness=0.008)
+    values = {'normal_load': 1962.0, 'mu': 1.0, 'width': 0.16, 'length': 0.1,
+              'tread_thickness': 0.008}
     values[field] = -1.0
     with pytest.raises(ValueError, match=field):
         ContactPatch(**values)

@@ -3,14 +3,13 @@
 import math
 from pathlib import Path
 
-import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.integrate import quad
-
+import numpy as np
+import pytest
 from rubberfric_ros.core.hyperelastic import (fit_lopez_pamies, LopezPamies,
                                               read_uniaxial_csv)
+from scipy.integrate import quad
 
 TRELOAR_CSV = Path(__file__).resolve().parent.parent / 'config' / 'treloar-1944-uniaxial.csv'
 TRELOAR = LopezPamies(0.2699e6, 1.771e-5 * 1e6, 1.08, 4.40)
@@ -71,13 +70,11 @@ def test_shear_strain_is_vectorised():
     np.testing.assert_allclose(SOFT.shear_stress(g), tau, rtol=1e-12, atol=1e-9)
 
 
-@pytest.mark.parametrize('kwargs', [dict(mu1=-1.0, mu2=0.0, alpha1=1.0, alpha2=1.0),
-                                    dict(mu1=0.0, mu2=0.0, alpha1=1.0, alpha2=1.0),
-                                    dict(mu1=1e5, mu2=0.0, alpha1=0.5, alpha2=1.0),
-                                    dict(mu1=1e5, mu2=0.0, alpha1=1.0, alpha2=float('nan'))])
-def test_invalid_constants_are_rejected(kwargs):
+@pytest.mark.parametrize('args', [(-1.0, 0.0, 1.0, 1.0), (0.0, 0.0, 1.0, 1.0),
+                                  (1e5, 0.0, 0.5, 1.0), (1e5, 0.0, 1.0, float('nan'))])
+def test_invalid_constants_are_rejected(args):
     with pytest.raises(ValueError):
-        LopezPamies(**kwargs)
+        LopezPamies(*args)
 
 
 def test_reference_constants_give_physics_md_error_on_treloar():

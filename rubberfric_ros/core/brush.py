@@ -1,4 +1,5 @@
-"""Modified brush model: nonlinear shear law and tread thickness L0 (B4-B8, thesis ch. 4).
+"""
+Modified brush model: nonlinear shear law and tread thickness L0 (B4-B8, thesis ch. 4).
 
 Source: thesis Eqs. 4.8-4.14 and appendix D, reconstructed in physics.md B4 (tread strain
 g = S xi / L0), B5 (longitudinal), B6 (lateral, aligning moment with the lever of A8), B7 (camber),
@@ -19,7 +20,7 @@ import math
 import numpy as np
 
 from rubberfric_ros.core import gim
-from rubberfric_ros.core.gim import (BrushResult, CombinedResult, ContactPatch, check_slip,
+from rubberfric_ros.core.gim import (BrushResult, check_slip, CombinedResult, ContactPatch,
                                      slip_components)
 from rubberfric_ros.core.hyperelastic import LopezPamies
 
@@ -87,7 +88,8 @@ def _tau_f(terms, g):
 
 
 def breakaway(material: LopezPamies, patch: ContactPatch, slip, mu=None) -> np.ndarray:
-    """Return the adhesion fraction u_b = xi_b / l [-] for a slip magnitude |S| [-] (B5).
+    """
+    Return the adhesion fraction u_b = xi_b / l [-] for a slip magnitude |S| [-] (B5).
 
     xi_b is the first point of the patch where tau(S xi / L0) >= mu p(xi); u_b = 0 when the whole
     patch slides, 1 at zero slip. Correct for stiffening, softening and mixed laws; vectorised.
@@ -263,15 +265,16 @@ def _adhesion_moment(material, patch, c, u):
 
 def _pure(material, patch, slip, mu, stiffness, with_moment=True):
     """Shared longitudinal/lateral evaluation for a slip magnitude; returns F, Mz, u, ratio."""
-    fz, l = patch.normal_load, patch.length
+    fz, length = patch.normal_load, patch.length
     # Slips below 1e-100 would underflow c^2 below; their forces are zero to round-off anyway.
     slip = np.where(slip < _TINY_SLIP, 0.0, slip)
-    c = slip * (l / patch.tread_thickness)
+    c = slip * (length / patch.tread_thickness)
     u = _solve_u(material, c, 4.0 * mu * patch.mean_pressure)
     mu_fz = mu * fz
     force = _adhesion_force(material, patch, c, u) + mu_fz * _sliding_share(u)
     if with_moment:
-        moment = _adhesion_moment(material, patch, c, u) - (1.5 * l) * mu_fz * (u * (1 - u)) ** 2
+        moment = _adhesion_moment(material, patch, c, u) \
+            - (1.5 * length) * mu_fz * (u * (1 - u)) ** 2
         moment = np.where(slip > 0, moment, 0.0)
     else:
         moment = None
@@ -283,7 +286,8 @@ def _pure(material, patch, slip, mu, stiffness, with_moment=True):
 
 
 def longitudinal_force(material: LopezPamies, patch: ContactPatch, slip) -> BrushResult:
-    """Return Fx [N] for slip ratio S_s in [0, 1] with the nonlinear law and tread L0 (B5).
+    """
+    Return Fx [N] for slip ratio S_s in [0, 1] with the nonlinear law and tread L0 (B5).
 
     aligning_moment is zero (pure longitudinal slip has no lateral stress).
     """
@@ -295,7 +299,8 @@ def longitudinal_force(material: LopezPamies, patch: ContactPatch, slip) -> Brus
 
 
 def lateral_force(material: LopezPamies, patch: ContactPatch, slip_angle) -> BrushResult:
-    """Return Fy [N] and Mz [N m] for a signed slip angle [rad], free rolling (B6, A8 lever).
+    """
+    Return Fy [N] and Mz [N m] for a signed slip angle [rad], free rolling (B6, A8 lever).
 
     S_a = |tan alpha|; Fy has the sign of alpha and Mz < 0 at small alpha > 0 (trail l/6).
     """
@@ -311,7 +316,8 @@ def lateral_force(material: LopezPamies, patch: ContactPatch, slip_angle) -> Bru
 
 
 def camber_force(material: LopezPamies, patch: ContactPatch, camber) -> BrushResult:
-    """Return the camber thrust F_yg = w int_0^l min(tau(y_g/L0), mu p) dxi [N] (B7).
+    """
+    Return the camber thrust F_yg = w int_0^l min(tau(y_g/L0), mu p) dxi [N] (B7).
 
     y_g(xi) = xi (l - xi) sin(gamma) / (2 R) (A7); Fy follows the sign of sin(gamma). The stress
     is symmetric about the patch centre, so aligning_moment is zero. adhesion_fraction is the
@@ -371,7 +377,8 @@ def _camber_integral(material, patch, kappa, q, u_end):
 
 
 def _camber_crossings(material, kappa, q):
-    """Return the edge width u1 where the camber stress meets mu p, and whether the middle adheres.
+    """
+    Return the edge width u1 where the camber stress meets mu p, and whether the middle adheres.
 
     Adhesion holds where kappa phi(kappa s) < q, s = u (1 - u) in [0, 1/4]; phi = tau/g is
     monotone here, so there is at most one crossing s* and u1 = (1 - sqrt(1 - 4 s*)) / 2.
@@ -413,7 +420,8 @@ def _adhering_share_dense(material, kappa, q, u_end, points=2001):
 
 def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_angle,
                   camber=0.0, mu=None) -> CombinedResult:
-    """Return Fx, Fy [N], Mz [N m] for combined slip with the nonlinear law (B8, A9).
+    """
+    Return Fx, Fy [N], Mz [N m] for combined slip with the nonlinear law (B8, A9).
 
     ``slip_ratio`` signed (+ traction) [-] in [-1, 1], ``slip_angle`` signed [rad], ``camber``
     [rad]; ``mu`` [-] overrides patch.mu (scalar or broadcasting array). Strains are 2-D simple
@@ -433,7 +441,7 @@ def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_a
             raise ValueError(f'mu must be > 0, got {mu!r}')
     elif np.any(~(np.asarray(mu, dtype=float) > 0)):
         raise ValueError('mu must be > 0')
-    fz, l = patch.normal_load, patch.length
+    fz, length = patch.normal_load, patch.length
     magnitude = np.hypot(s, sa)
     force, moment_y, u, ratio = _pure(material, patch, magnitude, mu,
                                       linear_stiffness(material, patch))
@@ -458,13 +466,14 @@ def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_a
     else:
         tau = np.asarray(mu, dtype=float) * patch.mean_pressure
         g_max = np.broadcast_to(material.shear_strain(tau), fx.shape).copy()
-    del l, fz
+    del length, fz
     return CombinedResult(fx, fy, mz, np.asarray(u, dtype=float), g_max,
                           np.asarray(ratio, dtype=float) * np.ones_like(fx))
 
 
 def stress_profile(material: LopezPamies, patch: ContactPatch, slip, xi) -> np.ndarray:
-    """Return the longitudinal shear stress sigma_x(xi) [Pa] along the patch at slip S_s (B5).
+    """
+    Return the longitudinal shear stress sigma_x(xi) [Pa] along the patch at slip S_s (B5).
 
     tau(S_s xi / L0) in the adhesion zone xi <= xi_b, mu p(xi) behind it; ``xi`` [m] from the
     leading edge. ``slip`` must be a scalar.
@@ -491,14 +500,14 @@ def _combined_scalar(material, patch, s, alpha, mu):
     magnitude = math.hypot(s, sa)
     if magnitude < _TINY_SLIP:
         s = sa = magnitude = 0.0
-    fz, w, l = patch.normal_load, patch.width, patch.length
+    fz, w, length = patch.normal_load, patch.width, patch.length
     p_m = patch.mean_pressure
     g_max = _strain_cap_cached(material, mu * p_m)
     if magnitude == 0.0:
         zero = np.asarray(0.0)
         return CombinedResult(zero, zero, zero, np.asarray(1.0), np.asarray(g_max),
                               np.asarray(1.0))
-    c = magnitude * l / patch.tread_thickness
+    c = magnitude * length / patch.tread_thickness
     q = 4.0 * mu * p_m
     u = _solve_u_scalar(material, c, q)
     g = c * u
@@ -510,9 +519,9 @@ def _combined_scalar(material, patch, s, alpha, mu):
         moment_integral += m * g ** 3 / 3.0 * (1.0 if a == 1.0 else hyp2f1(1.0 - a, 1.5, 2.5, -x))
     mu_fz = mu * fz
     share = 1.0 - 3.0 * u * u + 2.0 * u ** 3
-    force = w * l * energy / c + mu_fz * share
-    moment = w * l * l * (energy / (2.0 * c) - moment_integral / (c * c)) \
-        - 1.5 * l * mu_fz * (u * (1.0 - u)) ** 2
+    force = w * length * energy / c + mu_fz * share
+    moment = w * length * length * (energy / (2.0 * c) - moment_integral / (c * c)) \
+        - 1.5 * length * mu_fz * (u * (1.0 - u)) ** 2
     stiffness = linear_stiffness(material, patch)
     u_lin = max(0.0, 1.0 - stiffness * magnitude / (3.0 * mu_fz))
     linear = stiffness * magnitude * u_lin ** 2 \

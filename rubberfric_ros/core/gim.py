@@ -1,4 +1,5 @@
-"""Classical brush model with linear bristles: Gim's analytical closed forms (A1-A9).
+"""
+Classical brush model with linear bristles: Gim's analytical closed forms (A1-A9).
 
 Source: G. Gim and P. E. Nikravesh, Int. J. Vehicle Design 11(6) (1990), 12(1), 12(2) (1991);
 physics.md A1 (slip), A2 (pressure), A3 (stiffness), A4 (breakaway), A5/A6 (forces), A7 (camber),
@@ -8,8 +9,8 @@ result types here are shared with the modified brush model in :mod:`.brush`.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 
@@ -82,7 +83,8 @@ def bristle_to_stiffness(bristle_stiffness, width, length) -> np.ndarray:
 
 
 def slip_ratio_from_speeds(vx, vc) -> np.ndarray:
-    """Return the signed slip ratio [-] (+ traction) from wheel-centre and tread speeds [m/s] (A1).
+    """
+    Return the signed slip ratio [-] (+ traction) from wheel-centre and tread speeds [m/s] (A1).
 
     S_s = |V_x - V_c| / max(V_x, V_c), signed like V_c - V_x; 0 where both speeds are 0.
     """
@@ -95,7 +97,8 @@ def slip_ratio_from_speeds(vx, vc) -> np.ndarray:
 
 
 def slip_components(slip_ratio, slip_angle) -> tuple[np.ndarray, np.ndarray]:
-    """Return (S_s, S_a), signed, from the slip ratio [-] (+ traction) and slip angle [rad] (A1).
+    """
+    Return (S_s, S_a), signed, from the slip ratio [-] (+ traction) and slip angle [rad] (A1).
 
     S_a = tan(alpha) in braking or free rolling, (1 - S_s) tan(alpha) in traction; S_s keeps the
     sign of the slip ratio and S_a the sign of alpha.
@@ -157,7 +160,8 @@ def longitudinal_force(patch: ContactPatch, slip, longitudinal_stiffness) -> Bru
 
 
 def lateral_force(patch: ContactPatch, slip_angle, cornering_stiffness) -> BrushResult:
-    """Return Gim's Fy [N] and Mz [N m] for a signed slip angle [rad], K_a [N] (A6, A8).
+    """
+    Return Gim's Fy [N] and Mz [N m] for a signed slip angle [rad], K_a [N] (A6, A8).
 
     Free rolling: S_a = |tan alpha|; Fy has the sign of alpha, Mz < 0 at small alpha > 0.
     """
@@ -167,12 +171,12 @@ def lateral_force(patch: ContactPatch, slip_angle, cornering_stiffness) -> Brush
 
 
 def _lateral(patch, sa, sign, k_a) -> BrushResult:
-    fz, mu, l = patch.normal_load, patch.mu, patch.length
+    fz, mu, length = patch.normal_load, patch.mu, patch.length
     u = adhesion_fraction(k_a, sa, fz, mu)
     fy = k_a * sa * u ** 2 + mu * fz * _sliding_share(u)
     fy = np.where(sa > 0, fy, 0.0)
-    mz = (k_a * sa * l / 6.0) * u ** 2 * (3.0 - 4.0 * u) \
-        - 1.5 * mu * fz * l * u ** 2 * (1.0 - u) ** 2
+    mz = (k_a * sa * length / 6.0) * u ** 2 * (3.0 - 4.0 * u) \
+        - 1.5 * mu * fz * length * u ** 2 * (1.0 - u) ** 2
     mz = np.where(sa > 0, mz, 0.0)
     return _result(sign * fy, u, sign * mz)
 
@@ -183,7 +187,8 @@ def camber_stiffness(cornering_stiffness, length, radius) -> np.ndarray:
 
 
 def camber_force(patch: ContactPatch, camber, cornering_stiffness) -> BrushResult:
-    """Return Gim's camber thrust F_yg = K_g sin(gamma) [N] for camber ``camber`` [rad] (A7).
+    """
+    Return Gim's camber thrust F_yg = K_g sin(gamma) [N] for camber ``camber`` [rad] (A7).
 
     Bristle stress and pressure both scale as xi (l - xi), so the whole patch either adheres or
     (when k_y y_g > mu p everywhere) slides, giving mu Fz.
@@ -200,7 +205,8 @@ def camber_force(patch: ContactPatch, camber, cornering_stiffness) -> BrushResul
 def combined_slip(patch: ContactPatch, slip_ratio, slip_angle, longitudinal_stiffness,
                   cornering_stiffness, camber=0.0, mu=None, mu_x=None,
                   mu_y=None) -> CombinedResult:
-    """Return Gim's combined-slip Fx, Fy [N], Mz [N m] (A9, friction circle or ellipse).
+    """
+    Return Gim's combined-slip Fx, Fy [N], Mz [N m] (A9, friction circle or ellipse).
 
     ``slip_ratio`` signed (+ traction) [-], ``slip_angle`` signed [rad], ``camber`` [rad];
     ``mu`` overrides patch.mu; ``mu_x``/``mu_y`` (both or neither) select the friction ellipse.
@@ -208,7 +214,7 @@ def combined_slip(patch: ContactPatch, slip_ratio, slip_angle, longitudinal_stif
     """
     s, sa = slip_components(slip_ratio, slip_angle)
     gamma = _check_angle('camber', camber)
-    fz, l = patch.normal_load, patch.length
+    fz, length = patch.normal_load, patch.length
     mu = patch.mu if mu is None else mu
     if (mu_x is None) != (mu_y is None):
         raise ValueError('give both mu_x and mu_y for the friction ellipse, or neither')
@@ -228,9 +234,9 @@ def combined_slip(patch: ContactPatch, slip_ratio, slip_angle, longitudinal_stif
     share = _sliding_share(u)
     fx = ks * u ** 2 + mu_x * fz * cos_t * share
     fy = ka * u ** 2 + mu_y * fz * sin_t * share
-    mz = (ka * l / 6.0) * u ** 2 * (3.0 - 4.0 * u) \
-        - 1.5 * mu_y * fz * l * u ** 2 * (1.0 - u) ** 2 * sin_t
-    k_g = camber_stiffness(cornering_stiffness, l, patch.radius)
+    mz = (ka * length / 6.0) * u ** 2 * (3.0 - 4.0 * u) \
+        - 1.5 * mu_y * fz * length * u ** 2 * (1.0 - u) ** 2 * sin_t
+    k_g = camber_stiffness(cornering_stiffness, length, patch.radius)
     fyg = k_g * np.sin(gamma) * u ** 2 * (3.0 - 2.0 * u)
     fx = np.sign(s) * fx
     fy = np.sign(sa) * fy + fyg

@@ -1,4 +1,5 @@
-"""Lopez-Pamies hyperelastic law: energy, uniaxial and simple-shear stress, inverse, fit (B1-B3).
+"""
+Lopez-Pamies hyperelastic law: energy, uniaxial and simple-shear stress, inverse, fit (B1-B3).
 
 Source: O. Lopez-Pamies, C. R. Mecanique 338 (2010) 3-11; physics.md B1 (energy), B2 (uniaxial
 tension), B3 (simple shear), B10 (parameters). The fit is least squares on relative residuals
@@ -8,8 +9,8 @@ against uniaxial (stretch, nominal stress) data such as Treloar (1944).
 from __future__ import annotations
 
 import csv
-import math
 from dataclasses import dataclass
+import math
 from pathlib import Path
 
 import numpy as np
@@ -49,17 +50,17 @@ class LopezPamies:
 
     @classmethod
     def linear(cls, shear_modulus: float) -> 'LopezPamies':
-        """Return the linear (neo-Hookean) law with shear modulus ``shear_modulus`` [Pa]."""
+        """Return the neo-Hookean law of shear modulus ``shear_modulus`` [Pa] (a = 1, mu2 = 0)."""
         return cls(float(shear_modulus), 0.0, 1.0, 1.0)
 
     @property
     def mu0(self) -> float:
-        """Initial shear modulus mu1 + mu2 [Pa]."""
+        """Return the initial shear modulus mu1 + mu2 [Pa]."""
         return self.mu1 + self.mu2
 
     @property
     def is_stiffening(self) -> bool:
-        """Whether tau(g)/g is non-decreasing (every active exponent >= 1)."""
+        """Return whether tau(g)/g is non-decreasing (every active exponent >= 1)."""
         return all(a >= 1.0 for m, a in self._terms())
 
     def _terms(self) -> list[tuple[float, float]]:
@@ -122,7 +123,8 @@ class LopezPamies:
         return self._energy_x(np.asarray(g, dtype=float) ** 2 / 3.0)
 
     def shear_moment_integral(self, g) -> np.ndarray:
-        """Return integral_0^g s tau(s) ds [J/m^3] (closed form via the hypergeometric 2F1).
+        """
+        Return integral_0^g s tau(s) ds [J/m^3] (closed form via the hypergeometric 2F1).
 
         Used for the aligning moment of the adhesion zone (B6/A8): for one term,
         integral_0^G s^2 (1 + s^2/3)^b ds = (G^3/3) 2F1(-b, 3/2; 5/2; -G^2/3).
@@ -139,7 +141,8 @@ class LopezPamies:
         return total
 
     def shear_strain(self, tau) -> np.ndarray:
-        """Return the shear strain g [-] with tau(g) = ``tau`` [Pa]: the inverse of shear_stress.
+        """
+        Return the shear strain g [-] with tau(g) = ``tau`` [Pa]: the inverse of shear_stress.
 
         Vectorised safeguarded Newton on a bracket; odd in tau like shear_stress.
         """
@@ -196,7 +199,8 @@ class HyperelasticFit:
 
 
 def fit_lopez_pamies(stretch, nominal_stress) -> HyperelasticFit:
-    """Fit the four Lopez-Pamies constants to uniaxial data (stretch [-], nominal stress [Pa]).
+    """
+    Fit the four Lopez-Pamies constants to uniaxial data (stretch [-], nominal stress [Pa]).
 
     Least squares on relative residuals P_model/P_data - 1, skipping points without stress
     (stretch 1). Moduli are fitted as logarithms and exponents within (0.5, 12], from several
@@ -251,7 +255,8 @@ _UNITS = {'mpa': 1e6, 'kpa': 1e3, 'pa': 1.0}
 
 
 def read_uniaxial_csv(path) -> tuple[np.ndarray, np.ndarray]:
-    """Read (stretch [-], nominal stress) rows from a CSV; return stretch and stress in [Pa].
+    """
+    Read (stretch [-], nominal stress) rows from a CSV; return stretch and stress in [Pa].
 
     Lines starting with '#' are comments. An optional header row names the columns; the unit of
     the stress comes from its suffix (``_mpa``, ``_kpa``, ``_pa``) and is Pa otherwise.

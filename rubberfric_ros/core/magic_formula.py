@@ -1,4 +1,5 @@
-"""Magic Formula pure-slip evaluator with coefficient sets as data (physics.md G).
+"""
+Magic Formula pure-slip evaluator with coefficient sets as data (physics.md G).
 
 Source: E. Bakker, L. Nyborg, H. B. Pacejka, "Tyre modelling for use in vehicle dynamics
 studies", SAE 870421 (1987): F = D sin(C atan(B phi)) + S_v, phi = (1 - E) x + (E / B) atan(B x),
@@ -57,7 +58,8 @@ def magic_formula(x, b, c, d, e) -> np.ndarray:
 def longitudinal_force(slip, normal_load,
                        coefficients: MagicFormulaCoefficients = BAKKER_1987_LONGITUDINAL
                        ) -> np.ndarray:
-    """Return the pure-slip longitudinal force Fx [N] at slip ratio ``slip`` [-] (odd in slip).
+    """
+    Return the pure-slip longitudinal force Fx [N] at slip ratio ``slip`` [-] (odd in slip).
 
     ``normal_load`` Fz [N]; the set's slip is in percent, so ``slip`` is scaled by 100 here.
     """
