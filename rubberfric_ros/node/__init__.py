@@ -1,0 +1,1 @@
+"""rclpy shell of the estimator (conversions, parameters, QoS, publishing)."""

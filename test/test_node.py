@@ -1,0 +1,330 @@
+"""The estimator node in-process: known inputs in, outputs equal to the core's; statuses."""
+
+import math
+
+from builtin_interfaces.msg import Time
+from conftest import REPO_ROOT
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import TwistStamped, WrenchStamped
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rubberfric_msgs.msg import FrictionEstimate, TreadDeformation
+from rubberfric_ros.core.estimator import EstimatorConfig, FRICTION_FIELD_NAMES, Status, \
+    SteeringSample, TireEstimator, VelocitySample
+from rubberfric_ros.node.estimator_node import ConfigError, EstimatorNode
+from sensor_msgs.msg import JointState
+
+QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
+R = 0.3
+_COUNTER = [0]
+
+
+@pytest.fixture(scope='module')
+def context():
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    yield ctx
+    rclpy.shutdown(context=ctx)
+
+
+def to_time(seconds):
+    sec = math.floor(seconds)
+    return Time(sec=int(sec), nanosec=int(round((seconds - sec) * 1e9)))
+
+
+def seconds(stamp):
+    return stamp.sec + 1e-9 * stamp.nanosec
+
+
+class Harness:
+    """An estimator node in its own namespace and a driver node talking to it."""
+
+    def __init__(self, context, overrides=None, cli_args=None):
+        _COUNTER[0] += 1
+        self.ns = f'/t{_COUNTER[0]}'
+        params = [Parameter(k, value=v) for k, v in (overrides or {}).items()]
+        self.node = EstimatorNode(context=context, namespace=self.ns,
+                                  parameter_overrides=params, cli_args=cli_args)
+        self.driver = rclpy.create_node(f'driver{_COUNTER[0]}', context=context,
+                                        namespace=self.ns)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.executor.add_node(self.driver)
+        d = self.driver
+        self.pubs = {
+            'wheel_speed': d.create_publisher(JointState, 'wheel_speed', QOS),
+            'vehicle_velocity': d.create_publisher(TwistStamped, 'vehicle_velocity', QOS),
+            'steering': d.create_publisher(JointState, 'steering', QOS),
+            'tread_deformation': d.create_publisher(TreadDeformation, 'tread_deformation', QOS),
+        }
+        self.friction, self.contact, self.tread, self.diagnostics = [], [], [], []
+        self.subs = [
+            d.create_subscription(FrictionEstimate, 'friction', self.friction.append, QOS),
+            d.create_subscription(WrenchStamped, 'contact_wrench', self.contact.append, QOS),
+            d.create_subscription(WrenchStamped, 'tread_wrench', self.tread.append, QOS),
+            d.create_subscription(DiagnosticArray, '/diagnostics', self.diagnostics.append,
+                                  QOS),
+        ]
+        self.spin_until(lambda: all(p.get_subscription_count() > 0 for p in self.pubs.values())
+                        and all(s.get_publisher_count() > 0 for s in self.subs[:3]))
+
+    def spin_until(self, condition, timeout=5.0):
+        deadline = self.node.get_clock().now().nanoseconds + timeout * 1e9
+        while not condition():
+            assert self.node.get_clock().now().nanoseconds < deadline, 'timed out'
+            self.executor.spin_once(timeout_sec=0.005)
+
+    def spin_for(self, duration):
+        end = self.node.get_clock().now().nanoseconds + duration * 1e9
+        while self.node.get_clock().now().nanoseconds < end:
+            self.executor.spin_once(timeout_sec=0.005)
+
+    def velocity(self, stamp, vx, vy=0.0, yaw_rate=0.0):
+        msg = TwistStamped()
+        msg.header.stamp = to_time(stamp)
+        msg.twist.linear.x, msg.twist.linear.y, msg.twist.angular.z = vx, vy, yaw_rate
+        self.pubs['vehicle_velocity'].publish(msg)
+        self.spin_until(lambda: self.node.input_stamp('vehicle_velocity') == seconds(
+            msg.header.stamp))
+
+    def steering(self, stamp, names, positions):
+        msg = JointState(name=names, position=positions)
+        msg.header.stamp = to_time(stamp)
+        self.pubs['steering'].publish(msg)
+        self.spin_until(lambda: self.node.input_stamp('steering') == seconds(msg.header.stamp))
+
+    def wheel(self, stamp, names=('wheel',), velocities=(20.0 / R,)):
+        """Publish one wheel-speed message; return (friction, contact wrench or None)."""
+        msg = JointState(name=list(names), velocity=list(velocities))
+        msg.header.stamp = to_time(stamp)
+        self.pubs['wheel_speed'].publish(msg)
+        self.spin_until(lambda: any(f.header.stamp == msg.header.stamp for f in self.friction))
+        friction = [f for f in self.friction if f.header.stamp == msg.header.stamp][-1]
+        if friction.status == FrictionEstimate.STATUS_OK:
+            self.spin_until(lambda: any(w.header.stamp == msg.header.stamp
+                                        for w in self.contact))
+        else:
+            # A wrench, if one were wrongly sent, is published before the friction message.
+            self.spin_for(0.02)
+        wrenches = [w for w in self.contact if w.header.stamp == msg.header.stamp]
+        return friction, (wrenches[-1] if wrenches else None)
+
+    def close(self):
+        self.executor.shutdown()
+        self.driver.destroy_node()
+        self.node.destroy_node()
+
+
+@pytest.fixture
+def harness(context):
+    made = []
+
+    def make(**overrides):
+        h = Harness(context, overrides)
+        made.append(h)
+        return h
+    yield make
+    for h in made:
+        h.close()
+
+
+def core_for(node):
+    values = {name: p.value for name, p in node.get_parameters_by_prefix('').items()}
+    known = {k: v for k, v in values.items() if k in EstimatorConfig().to_parameters()}
+    return TireEstimator(EstimatorConfig.from_parameters(known))
+
+
+def test_status_constants_match_the_core():
+    for status in Status:
+        assert getattr(FrictionEstimate, f'STATUS_{status.name}') == status.value
+
+
+def test_known_inputs_give_the_core_result_exactly(harness):
+    h = harness(wheel_x=1.3, wheel_y=0.8, steering_joint='steer_fl', tire_frame='fl_tire',
+                sliding_friction='heinrich_kluppel')
+    h.velocity(10.0, 15.0, 0.3, 0.2)
+    h.steering(10.0, ['steer_fr', 'steer_fl'], [0.5, 0.03])
+    friction, wrench = h.wheel(10.01, ['wheel_rr', 'wheel'], [0.0, 14.5 / R])
+    expected = core_for(h.node).cycle(10.01, 14.5 / R, VelocitySample(10.0, 15.0, 0.3, 0.2),
+                                      SteeringSample(10.0, 0.03))
+    assert expected.status == Status.OK
+    assert friction.status == FrictionEstimate.STATUS_OK
+    assert friction.header.frame_id == 'fl_tire' and wrench.header.frame_id == 'fl_tire'
+    assert seconds(wrench.header.stamp) == pytest.approx(10.01, abs=1e-9)
+    for name in FRICTION_FIELD_NAMES:
+        want, got = getattr(expected.friction, name), getattr(friction, name)
+        assert (math.isnan(want) and math.isnan(got)) or got == want, name
+    assert wrench.wrench.force.x == expected.wrench.fx
+    assert wrench.wrench.force.y == expected.wrench.fy
+    assert wrench.wrench.force.z == expected.wrench.fz
+    assert wrench.wrench.torque.z == expected.wrench.mz
+
+
+def test_braking_gives_negative_fx(harness):
+    h = harness()
+    h.velocity(1.0, 20.0)
+    friction, wrench = h.wheel(1.01, velocities=[18.0 / R])
+    assert friction.slip_ratio == pytest.approx(-0.1)
+    assert wrench.wrench.force.x < 0.0
+
+
+def test_steering_left_gives_positive_alpha_and_fy(harness):
+    h = harness(steering_joint='steer')
+    h.velocity(1.0, 20.0)
+    h.steering(1.0, ['steer'], [math.radians(2.0)])
+    friction, wrench = h.wheel(1.01)
+    assert friction.slip_angle == pytest.approx(math.radians(2.0))
+    assert wrench.wrench.force.y > 0.0
+    assert wrench.wrench.torque.z < 0.0
+
+
+def test_stale_velocity_or_steering_gives_stale_and_no_wrench(harness):
+    h = harness(steering_joint='steer', max_input_age=0.05)
+    h.velocity(1.0, 20.0)
+    h.steering(1.0, ['steer'], [0.0])
+    assert h.wheel(1.02)[0].status == FrictionEstimate.STATUS_OK
+    friction, wrench = h.wheel(1.2)
+    assert friction.status == FrictionEstimate.STATUS_STALE_INPUT and wrench is None
+    h.velocity(1.3, 20.0)
+    friction, wrench = h.wheel(1.31)
+    assert friction.status == FrictionEstimate.STATUS_STALE_INPUT and wrench is None
+    assert h.node.diagnostics() is not None
+    counts = {kv.key: kv.value for kv in h.node.diagnostics().values}
+    assert counts['cycles.stale_input'] == '2'
+
+
+def test_low_speed(harness):
+    h = harness()
+    h.velocity(1.0, 0.2)
+    friction, wrench = h.wheel(1.01, velocities=[0.2 / R])
+    assert friction.status == FrictionEstimate.STATUS_LOW_SPEED and wrench is None
+
+
+@pytest.mark.parametrize('case, key', [
+    ('wheel_nan', 'wheel_speed: not finite'),
+    ('wheel_inf', 'wheel_speed: not finite'),
+    ('wheel_unknown_joint', 'wheel_speed: joint missing'),
+    ('wheel_empty', 'wheel_speed: empty'),
+    ('wheel_mismatch', 'wheel_speed: velocity length mismatch'),
+    ('velocity_nan', 'vehicle_velocity: not finite'),
+    ('velocity_inf', 'vehicle_velocity: not finite'),
+    ('steering_unknown_joint', 'steering: joint missing'),
+    ('steering_mismatch', 'steering: position length mismatch'),
+    ('steering_nan', 'steering: not finite'),
+])
+def test_invalid_inputs_are_reported_counted_and_survived(harness, case, key):
+    h = harness(steering_joint='steer')
+    h.velocity(1.0, math.nan if case == 'velocity_nan' else
+               (math.inf if case == 'velocity_inf' else 20.0))
+    names, positions = ['steer'], [0.0]
+    if case == 'steering_unknown_joint':
+        names = ['steer_rl']
+    elif case == 'steering_mismatch':
+        positions = [0.0, 0.1]
+    elif case == 'steering_nan':
+        positions = [math.nan]
+    h.steering(1.0, names, positions)
+    wheel = {'wheel_nan': (['wheel'], [math.nan]), 'wheel_inf': (['wheel'], [math.inf]),
+             'wheel_unknown_joint': (['wheel_fl'], [60.0]), 'wheel_empty': ([], []),
+             'wheel_mismatch': (['wheel', 'wheel_fr'], [60.0])}.get(case, (['wheel'], [60.0]))
+    friction, wrench = h.wheel(1.01, *wheel)
+    assert friction.status == FrictionEstimate.STATUS_INVALID_INPUT and wrench is None
+    diag = {kv.key: kv.value for kv in h.node.diagnostics().values}
+    assert diag[f'rejected.{key}'] == '1'
+    assert diag['cycles.invalid_input'] == '1'
+    # The node keeps running: good inputs give OK again.
+    h.velocity(2.0, 20.0)
+    h.steering(2.0, ['steer'], [0.0])
+    assert h.wheel(2.01)[0].status == FrictionEstimate.STATUS_OK
+
+
+def test_diagnostics_topic(harness):
+    h = harness(diagnostics_period=0.05)
+    h.velocity(1.0, 20.0)
+    h.wheel(1.01)
+    h.wheel(1.02, ['x'], [1.0])
+    h.spin_until(lambda: any(
+        any(kv.key == 'cycles' and kv.value == '2' for kv in s.values)
+        for a in h.diagnostics for s in a.status if s.name.startswith(h.ns)))
+    status = [s for a in h.diagnostics for s in a.status if s.name.startswith(h.ns)][-1]
+    values = {kv.key: kv.value for kv in status.values}
+    assert values['rejected.wheel_speed: joint missing'] == '1'
+    assert float(values['input_age.vehicle_velocity [s]']) == pytest.approx(0.02, abs=1e-6)
+    for key in ('cycle_time.median [us]', 'cycle_time.p99 [us]', 'cycles.ok',
+                'friction_table.builds'):
+        assert key in values
+
+
+def test_out_of_range_parameters_are_refused_live(harness):
+    h = harness()
+    for name, value, words in (('mu', 20.0, 'mu'), ('sliding_friction', 'magic', 'one of'),
+                               ('input_qos', 'reliable', 'read-only'),
+                               ('normal_load', 'heavy', 'type')):
+        result = h.node.set_parameters([Parameter(name, value=value)])[0]
+        assert not result.successful and words in result.reason, (name, result.reason)
+    assert h.node.get_parameter('mu').value == 1.241
+
+
+def test_out_of_range_parameter_at_start_is_refused(context):
+    with pytest.raises(ConfigError, match='mu'):
+        EstimatorNode(context=context, namespace='/bad',
+                      parameter_overrides=[Parameter('mu', value=20.0)])
+    with pytest.raises(ConfigError, match='input_qos'):
+        EstimatorNode(context=context, namespace='/bad2',
+                      parameter_overrides=[Parameter('input_qos', value='fast')])
+
+
+def test_live_update_changes_the_next_output(harness):
+    h = harness()
+    h.velocity(1.0, 20.0)
+    before, w_before = h.wheel(1.01, velocities=[20.2 / R])
+    result = h.node.set_parameters([Parameter('tread_thickness', value=0.016)])[0]
+    assert result.successful
+    after, w_after = h.wheel(1.02, velocities=[20.2 / R])
+    expected = core_for(h.node).cycle(1.02, 20.2 / R, VelocitySample(1.0, 20.0, 0.0, 0.0))
+    assert 0.0 < w_after.wrench.force.x < w_before.wrench.force.x
+    assert w_after.wrench.force.x == expected.wrench.fx
+
+
+def test_params_file_is_read(context, tmp_path):
+    path = tmp_path / 'p.yaml'
+    text = (REPO_ROOT / 'config' / 'estimator.yaml').read_text().replace(
+        "wheel_joint: 'wheel'", "wheel_joint: 'wheel_fl'").replace('mu1: 809700.0', 'mu1: 8e5')
+    path.write_text(text)
+    node = EstimatorNode(context=context, namespace='/pf',
+                         cli_args=['--ros-args', '--params-file', str(path)])
+    try:
+        assert node.get_parameter('wheel_joint').value == 'wheel_fl'
+        assert node.get_parameter('lopez_pamies.mu1').value == 8e5
+        assert node.get_parameter('mu').value == 1.241
+    finally:
+        node.destroy_node()
+
+
+def test_tread_deformation_gives_tread_wrench_and_mu(harness):
+    h = harness()
+    config = EstimatorConfig()
+    material = config.material()
+    n = 101
+    xi = [0.1 * i / (n - 1) for i in range(n)]
+    p_m = 1.5 * 1962.0 / (0.16 * 0.1)
+    lon = [0.008 * float(material.shear_strain(0.9 * 4 * p_m * x / 0.1 * (1 - x / 0.1)))
+           for x in xi]
+    msg = TreadDeformation(contact_length=0.1, x_start=0.0, x_increment=0.001,
+                           longitudinal=lon, variance=1e-12)
+    msg.header.stamp = to_time(5.0)
+    h.pubs['tread_deformation'].publish(msg)
+    h.spin_until(lambda: h.tread and h.friction)
+    assert h.tread[-1].wrench.force.x == pytest.approx(0.9 * 1962.0, rel=1e-3)
+    assert h.friction[-1].mu_tread == pytest.approx(0.9)
+    assert h.friction[-1].status == FrictionEstimate.STATUS_OK
+    bad = TreadDeformation(contact_length=0.1, x_start=0.0, x_increment=0.0, longitudinal=lon)
+    bad.header.stamp = to_time(5.1)
+    h.pubs['tread_deformation'].publish(bad)
+    h.spin_until(lambda: h.friction[-1].header.stamp == bad.header.stamp)
+    assert h.friction[-1].status == FrictionEstimate.STATUS_INVALID_INPUT
+    diag = {kv.key: kv.value for kv in h.node.diagnostics().values}
+    assert diag['rejected.tread_deformation: invalid profile'] == '1'
