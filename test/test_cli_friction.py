@@ -1,0 +1,165 @@
+"""Command-line tests of ``rubberfric friction`` and ``rubberfric fit viscoelastic``."""
+
+import importlib
+import json
+import math
+
+import numpy as np
+import pytest
+
+from rubberfric_ros import cli
+from rubberfric_ros.core.viscoelastic import PayneFSLS
+
+BASE = ['friction', '--velocity', '1e-4,1,10', '--strain-amplitude', '0.08',
+        '--normal-stress', '2e5', '--wavelength', '0.82e-3', '--amplitude', '0.2e-3']
+
+
+def _all_subcommands_present():
+    try:
+        for module in cli.SUBCOMMANDS.values():
+            importlib.import_module(f'rubberfric_ros.cli.{module}')
+    except ImportError:
+        return False
+    return True
+
+
+def _main(argv):
+    """Run the real dispatcher; while sibling subcommands are missing, only friction and fit."""
+    if _all_subcommands_present():
+        return cli.main(argv)
+    saved = dict(cli.SUBCOMMANDS)
+    cli.SUBCOMMANDS.clear()
+    cli.SUBCOMMANDS.update({k: v for k, v in saved.items() if k in ('friction', 'fit')})
+    try:
+        return cli.main(argv)
+    finally:
+        cli.SUBCOMMANDS.clear()
+        cli.SUBCOMMANDS.update(saved)
+
+
+def _run(capsys, argv):
+    try:
+        code = _main(argv)
+    except SystemExit as exc:
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_friction_json_reproduces_reference(capsys):
+    code, out, err = _run(capsys, BASE + ['--json'])
+    assert code == 0 and err == ''
+    data = json.loads(out)
+    assert set(data) == {'velocity', 'mu', 'temperature'}
+    assert data['velocity'] == [1e-4, 1.0, 10.0]
+    np.testing.assert_allclose(data['mu'], [0.0614, 0.0894, 0.0973], rtol=1e-3)
+    assert data['temperature'] == [293.15] * 3
+
+
+def test_friction_flash_json(capsys):
+    code, out, err = _run(capsys, BASE + ['--strain-amplitude', '0.01', '--flash-temperature',
+                                          '--sliding-distance', '0.1', '--json'])
+    assert code == 0, err
+    data = json.loads(out)
+    assert data['temperature'][1] == pytest.approx(304.9, rel=1e-3)
+    assert round(data['mu'][1], 3) == 0.116
+    assert all(n >= 1 for n in data['iterations'])
+
+
+def test_friction_presets_and_custom_constants_agree(capsys):
+    custom = ['--E0', '3e6', '--E1', '8e6', '--tau', '1', '--alpha', '0.5', '--c', '750',
+              '--m', '0.9']
+    _, out_a, _ = _run(capsys, BASE + custom + ['--json'])
+    _, out_b, _ = _run(capsys, ['friction', '--velocity', '1e-4,1,10', '--surface',
+                                'thesis_sinusoid', '--viscoelastic', 'payne_illustrative',
+                                '--json'])
+    assert json.loads(out_a)['mu'] == pytest.approx(json.loads(out_b)['mu'], rel=1e-12)
+
+
+def test_friction_temperature_and_reference(capsys):
+    _, warm, _ = _run(capsys, BASE + ['--temperature', '313.15', '--json'])
+    _, moved, _ = _run(capsys, BASE + ['--temperature', '313.15', '--reference-temperature',
+                                       '313.15', '--json'])
+    _, ref, _ = _run(capsys, BASE + ['--json'])
+    mu_warm, mu_moved, mu_ref = (json.loads(x)['mu'] for x in (warm, moved, ref))
+    assert all(a < b for a, b in zip(mu_warm, mu_ref))
+    assert mu_moved == pytest.approx(mu_ref, rel=1e-12)
+
+
+def test_friction_self_affine_and_table(capsys):
+    code, out, err = _run(capsys, ['friction', '--velocity', '0.01,1', '--self-affine',
+                                   '--json'])
+    assert code == 0, err
+    mu = json.loads(out)['mu']
+    assert all(math.isfinite(x) and x > 0 for x in mu)
+    code, out, err = _run(capsys, BASE)
+    assert code == 0 and 'velocity' in out.splitlines()[0] and len(out.splitlines()) == 4
+
+
+@pytest.mark.parametrize('extra', [
+    ['--viscoelastic', 'no_such_set'],
+    ['--surface', 'no_such_surface'],
+    ['--normal-stress', '-2e5'],
+    ['--velocity', '0,1'],
+    ['--velocity', '-1'],
+    ['--velocity', 'abc'],
+    ['--E0', '3e6', '--E1', '8e6'],
+    ['--viscoelastic', 'payne_illustrative', '--E0', '3e6', '--E1', '8e6', '--tau', '1',
+     '--alpha', '0.5', '--c', '750', '--m', '0.9'],
+    ['--sliding-distance', '0.1'],
+    ['--flash-temperature', '--sliding-distance', '-1'],
+    ['--temperature', '100', '--flash-temperature'],
+    ['--temperature', '-5'],
+    ['--strain-amplitude', '-0.1'],
+    ['--E0', '3e6', '--E1', '8e6', '--tau', '1', '--alpha', '2', '--c', '750', '--m', '0.9'],
+    ['--self-affine'],
+    ['--surface', 'thesis_sinusoid'],
+    ['--cutoff', '1e-5'],
+])
+def test_friction_bad_input_one_line(capsys, extra):
+    code, out, err = _run(capsys, BASE + extra)
+    assert code != 0
+    assert len(err.strip().splitlines()) == 1, err
+    assert 'Traceback' not in err and out == ''
+
+
+def _dma_csv(tmp_path, rows=None):
+    truth = PayneFSLS(3e6, 8e6, 1.0, 0.5, 750.0, 0.9)
+    f, eps = np.meshgrid(np.logspace(-2, 2, 9), [0.001, 0.003, 0.01, 0.03, 0.08, 0.2])
+    f, eps = f.ravel(), eps.ravel()
+    w = 2 * math.pi * f
+    lines = ['frequency_hz,strain_amplitude,storage_modulus_pa,loss_modulus_pa']
+    lines += [f'{a:.17g},{b:.17g},{c:.17g},{d:.17g}' for a, b, c, d in zip(
+        f, eps, truth.storage_modulus(w, eps), truth.loss_modulus(w, eps))]
+    if rows is not None:
+        lines = rows
+    path = tmp_path / 'dma.csv'
+    path.write_text('\n'.join(lines) + '\n')
+    return str(path)
+
+
+def test_fit_viscoelastic_json(capsys, tmp_path):
+    code, out, err = _run(capsys, ['fit', 'viscoelastic', _dma_csv(tmp_path), '--json'])
+    assert code == 0, err
+    data = json.loads(out)
+    for name, want in (('E0', 3e6), ('E1', 8e6), ('tau', 1.0), ('alpha', 0.5), ('c', 750.0),
+                       ('m', 0.9)):
+        assert data[name] == pytest.approx(want, rel=1e-4)
+    assert data['max_rel_error'] < 1e-6
+
+
+@pytest.mark.parametrize('rows', [
+    [],
+    ['frequency_hz,strain_amplitude,storage_modulus_pa,loss_modulus_pa', '1,0.08,x,1e6'],
+    ['frequency_hz,strain_amplitude,storage_modulus_pa,loss_modulus_pa', '1,0.08,5e6,1e6'],
+    ['freq,eps,a,b', '1,0.08,5e6,1e6'],
+])
+def test_fit_viscoelastic_bad_csv(capsys, tmp_path, rows):
+    code, out, err = _run(capsys, ['fit', 'viscoelastic', _dma_csv(tmp_path, rows)])
+    assert code != 0
+    assert len(err.strip().splitlines()) == 1 and 'Traceback' not in err
+
+
+def test_fit_viscoelastic_missing_file(capsys, tmp_path):
+    code, _, err = _run(capsys, ['fit', 'viscoelastic', str(tmp_path / 'none.csv')])
+    assert code != 0 and len(err.strip().splitlines()) == 1
