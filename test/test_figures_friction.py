@@ -1,0 +1,16 @@
+"""Tests that Figs. 5.11-5.15 are written as complete PNG files."""
+
+from rubberfric_ros.figures.friction import FIGURES, make_all
+
+PNG_SIGNATURE = b'\x89PNG\r\n\x1a\n'
+
+
+def test_make_all_writes_every_png(tmp_path):
+    paths = make_all(tmp_path / 'figs')
+    assert [p.name for p in paths] == list(FIGURES)
+    for path in paths:
+        data = path.read_bytes()
+        assert data.startswith(PNG_SIGNATURE) and len(data) > 20000
+    # nothing half-written is left behind, and 5.16 (no data) is not faked
+    assert sorted(p.name for p in (tmp_path / 'figs').iterdir()) == sorted(FIGURES)
+    assert not any('5_16' in name for name in FIGURES)
