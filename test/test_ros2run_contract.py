@@ -1,0 +1,104 @@
+"""
+The ``ros2 run rubberfric_ros estimator`` contract, checked the way ros2run resolves it.
+
+ros2cli is not installable here, so this resolves the executable exactly as ros2run does
+(``get_package_prefix(pkg)`` + ``lib/<pkg>/<exe>``, executable bit), starts it as a subprocess,
+waits for it to publish and stops it with SIGTERM (ros2 run forwards no SIGINT). It uses the
+INSTALLED package: ``make setup`` reinstalls it from the tree.
+"""
+
+import os
+import signal
+import subprocess
+import time
+
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import TwistStamped
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rubberfric_msgs.msg import FrictionEstimate
+from sensor_msgs.msg import JointState
+
+PACKAGE = 'rubberfric_ros'
+
+
+def resolve(executable):
+    """Return the executable path as ros2run's get_executable_path computes it."""
+    packages = pytest.importorskip('ament_index_python.packages',
+                                   reason='ament_index_python is installed by make setup')
+    try:
+        prefix = packages.get_package_prefix(PACKAGE)
+    except packages.PackageNotFoundError:
+        pytest.fail(f'{PACKAGE} is not in the ament index: run make setup')
+    path = os.path.join(prefix, 'lib', PACKAGE, executable)
+    assert os.path.isfile(path) and os.access(path, os.X_OK), f'{path} is not executable'
+    return path
+
+
+def child_env():
+    env = dict(os.environ)
+    # Never let a child's DDS discovery leave this machine.
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    return env
+
+
+def test_estimator_resolves_publishes_and_stops_on_sigterm():
+    path = resolve('estimator')
+    proc = subprocess.Popen([path, '--ros-args', '-r', '__ns:=/contract'], env=child_env(),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node('contract_driver', context=context, namespace='/contract')
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+    received = []
+    node.create_subscription(FrictionEstimate, 'friction', received.append, qos)
+    wheel = node.create_publisher(JointState, 'wheel_speed', qos)
+    velocity = node.create_publisher(TwistStamped, 'vehicle_velocity', qos)
+    try:
+        deadline = time.monotonic() + 20.0
+        k = 0
+        while not received:
+            assert proc.poll() is None, proc.communicate()[1].decode()
+            assert time.monotonic() < deadline, 'the estimator did not publish within 20 s'
+            k += 1
+            stamp = Time(sec=100 + k)
+            twist = TwistStamped()
+            twist.header.stamp = stamp
+            twist.twist.linear.x = 20.0
+            velocity.publish(twist)
+            executor.spin_once(timeout_sec=0.02)
+            msg = JointState(name=['wheel'], velocity=[66.0])
+            msg.header.stamp = stamp
+            wheel.publish(msg)
+            executor.spin_once(timeout_sec=0.05)
+        assert received[0].header.frame_id == 'tire'
+        start = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        try:
+            code = proc.wait(timeout=2.0)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            pytest.fail('the estimator did not stop within 2 s of SIGTERM')
+        assert code == 0, proc.communicate()[1].decode()
+        assert time.monotonic() - start < 2.0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.shutdown(context=context)
+
+
+def test_out_of_range_parameter_exits_non_zero_with_the_reason():
+    path = resolve('estimator')
+    done = subprocess.run([path, '--ros-args', '-p', 'min_speed:=-1.0'], env=child_env(),
+                          capture_output=True, timeout=30)
+    assert done.returncode != 0
+    text = done.stderr.decode() + done.stdout.decode()
+    assert 'min_speed' in text and 'range' in text
+    assert 'Traceback' not in text
