@@ -119,7 +119,10 @@ class FrictionTable:
         self._lv = np.log(self.speeds).tolist()
         self._le = np.log(self.amplitudes).tolist()
         self._lt = self.temperatures.tolist()
-        self._lnmu = np.log(self.mu).ravel().tolist()
+        self._ln_mu = np.log(self.mu)
+        self._ln_speeds = np.log(self.speeds)
+        self._ln_amplitudes = np.log(self.amplitudes)
+        self._lnmu = self._ln_mu.ravel().tolist()
         self._temp = self.temperature.ravel().tolist()
         self._s0 = shape[1] * shape[2]
         self._s1 = shape[2]
@@ -211,14 +214,14 @@ class FrictionTable:
             lv = np.where(v > 0, np.log(np.where(v > 0, v, 1.0)), -np.inf)
             le = np.where(e > 0, np.log(np.where(e > 0, e, 1.0)), -np.inf)
         idx, frac, clamped = [], [], np.zeros(v.shape, dtype=bool)
-        for axis, x in ((np.log(self.speeds), lv), (np.log(self.amplitudes), le),
+        for axis, x in ((self._ln_speeds, lv), (self._ln_amplitudes, le),
                         (self.temperatures, t)):
             clamped |= (x < axis[0]) | (x > axis[-1])
             xc = np.clip(x, axis[0], axis[-1])
             i = np.clip(np.searchsorted(axis, xc, side='right') - 1, 0, axis.size - 2)
             idx.append(i)
             frac.append((xc - axis[i]) / (axis[i + 1] - axis[i]))
-        ln_mu = np.log(self.mu)
+        ln_mu = self._ln_mu
         mu = np.zeros(v.shape)
         temp = np.zeros(v.shape)
         for di in (0, 1):
