@@ -41,10 +41,11 @@ __all__ = [
 ]
 
 # Composite Gauss-Legendre in u = ln(w / w_min): the integrand is analytic in u with its nearest
-# complex singularity at |Im u| >= pi/2 for alpha <= 1 and m <= 2, so panels of 0.5 with 8 nodes
-# converge far below 1e-6 (the test checks against adaptive quadrature).
-PANEL_WIDTH = 0.5
-NODES_PER_PANEL = 8
+# complex singularity at |Im u| >= pi/2 for alpha <= 1 and m <= 2, so panels of width 1 with 6
+# nodes converge far below 1e-6 (about 1e-10 against 20-node panels of 0.1; the test checks
+# 1e-6 against adaptive quadrature).
+PANEL_WIDTH = 1.0
+NODES_PER_PANEL = 6
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(NODES_PER_PANEL)
 _CHUNK = 16384
 
