@@ -31,7 +31,8 @@ def add_parser(subparsers) -> None:
                      help='slip ratios in [0, 1], comma-separated (default 0,0.01,...,0.15)')
     lat = kinds.add_parser('lateral', help='Fy and Mz against slip angle (B6)')
     lat.add_argument('--slip-angle-deg', type=float_list, default=[float(k) for k in range(9)],
-                     help='slip angles [deg], comma-separated, |angle| < 90 (default 0..8)')
+                     help='slip angles [deg], comma-separated, |angle| < 90 (default 0..8); '
+                     'write --slip-angle-deg=-2,1 when the first is negative')
     cam = kinds.add_parser('camber', help='camber thrust against camber angle (B7)')
     cam.add_argument('--camber-deg', type=float_list, default=[float(k) for k in range(7)],
                      help='camber angles [deg], comma-separated, |angle| < 90 (default 0..6)')
