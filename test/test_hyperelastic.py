@@ -142,7 +142,10 @@ def test_uniaxial_stress_matches_felupe():
         umat = fem.Hyperelastic(fem.lopez_pamies, mu=[mat.mu1, mat.mu2],
                                 alpha=[mat.alpha1, mat.alpha2])
         lam = np.linspace(0.6, 7.0, 30)
-        stretch, force = fem.ViewMaterialIncompressible(umat, ux=lam, ps=None,
-                                                        bx=None).uniaxial()[:2]
+        stretches, force = fem.ViewMaterialIncompressible(umat, ux=lam, ps=None,
+                                                          bx=None).uniaxial()[:2]
+        # felupe returns the three principal stretches; the loading direction is the first.
+        stretch = np.asarray(stretches)[0]
+        np.testing.assert_allclose(stretch, lam)
         np.testing.assert_allclose(mat.uniaxial_nominal_stress(stretch), force, rtol=1e-9)
         assert math.isfinite(float(force[-1]))
