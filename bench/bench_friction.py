@@ -1,4 +1,5 @@
-"""Benchmark of the viscoelastic friction path: direct flash curve, table build, table lookup.
+"""
+Benchmark of the viscoelastic friction path: direct flash curve, table build, table lookup.
 
 Prints a markdown table. Absolute times depend on the machine, so each figure is also given as a
 ratio to a baseline measured in the same run (a plain Python call, math.exp, numpy.exp on 200
@@ -10,10 +11,10 @@ Run from the repository root: ``python bench/bench_friction.py``.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 import statistics
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 

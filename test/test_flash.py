@@ -2,15 +2,14 @@
 
 import math
 
-import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from rubberfric_ros.core.flash import (FlashConvergenceError, ThermalProperties,
-                                       flash_temperature, heating_time, temperature_rise)
-from rubberfric_ros.core.hysteresis import (SelfAffineSurface, SinusoidSurface,
-                                            hysteresis_friction)
+import numpy as np
+import pytest
+from rubberfric_ros.core.flash import (flash_temperature, FlashConvergenceError, heating_time,
+                                       temperature_rise, ThermalProperties)
+from rubberfric_ros.core.hysteresis import (hysteresis_friction, SelfAffineSurface,
+                                            SinusoidSurface)
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
@@ -93,10 +92,10 @@ def test_self_affine_flash():
     assert np.all(np.isfinite(result.mu)) and np.all(result.temperature > 293.15)
 
 
-@pytest.mark.parametrize('kwargs', [dict(heating='bulk'), dict(sliding_distance=-1.0),
-                                    dict(tolerance=0.0), dict(max_iterations=0),
-                                    dict(background_temperature=100.0),
-                                    dict(background_temperature=math.nan)])
+@pytest.mark.parametrize('kwargs', [{'heating': 'bulk'}, {'sliding_distance': -1.0},
+                                    {'tolerance': 0.0}, {'max_iterations': 0},
+                                    {'background_temperature': 100.0},
+                                    {'background_temperature': math.nan}])
 def test_invalid_arguments(kwargs):
     with pytest.raises(ValueError):
         flash_temperature(PAYNE, THESIS, 1.0, 0.08, SIGMA0, **kwargs)

@@ -4,11 +4,10 @@ import math
 
 import numpy as np
 import pytest
-
 from rubberfric_ros.core.flash import flash_temperature
 from rubberfric_ros.core.friction_table import FrictionLookup, FrictionTable
-from rubberfric_ros.core.hysteresis import (SelfAffineSurface, SinusoidSurface,
-                                            hysteresis_friction)
+from rubberfric_ros.core.hysteresis import (hysteresis_friction, SelfAffineSurface,
+                                            SinusoidSurface)
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
@@ -94,9 +93,9 @@ def test_self_affine_table_small_grid():
         float(direct.mu), rel=1e-9)
 
 
-@pytest.mark.parametrize('kwargs', [dict(speeds=[1.0]), dict(speeds=[1.0, 0.5]),
-                                    dict(amplitudes=[-0.1, 0.1]),
-                                    dict(temperatures=[300.0, math.nan])])
+@pytest.mark.parametrize('kwargs', [{'speeds': [1.0]}, {'speeds': [1.0, 0.5]},
+                                    {'amplitudes': [-0.1, 0.1]},
+                                    {'temperatures': [300.0, math.nan]}])
 def test_bad_axes_rejected(kwargs):
     with pytest.raises(ValueError):
         FrictionTable.build(PAYNE, THESIS, normal_stress=SIGMA0, **kwargs)

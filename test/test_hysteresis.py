@@ -2,18 +2,17 @@
 
 import math
 
-import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy import integrate
-
-from rubberfric_ros.core.hysteresis import (SelfAffineSurface, SinusoidSurface,
-                                            full_contact_friction, hysteresis_friction,
+import numpy as np
+import pytest
+from rubberfric_ros.core.hysteresis import (full_contact_friction, hysteresis_friction,
                                             line_spectrum_friction, self_affine_friction,
-                                            sinusoid_friction)
+                                            SelfAffineSurface, sinusoid_friction,
+                                            SinusoidSurface)
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
+from scipy import integrate
 
 PAYNE = PayneFSLS(E0=3e6, E1=8e6, tau=1.0, alpha=0.5, c=750.0, m=0.9)
 THESIS = SinusoidSurface(wavelength=0.82e-3, amplitude=0.2e-3)
@@ -135,11 +134,11 @@ def test_sinusoid_is_the_single_line_limit():
     assert errors[1] < errors[0] / 5 and errors[2] < errors[1] / 5
 
 
-@pytest.mark.parametrize('bad', [dict(velocity=0.0), dict(velocity=-1.0),
-                                 dict(velocity=math.inf), dict(strain_amplitude=-0.1),
-                                 dict(normal_stress=-2e5), dict(normal_stress=0.0)])
+@pytest.mark.parametrize('bad', [{'velocity': 0.0}, {'velocity': -1.0},
+                                 {'velocity': math.inf}, {'strain_amplitude': -0.1},
+                                 {'normal_stress': -2e5}, {'normal_stress': 0.0}])
 def test_invalid_inputs(bad):
-    args = dict(velocity=1.0, strain_amplitude=0.08, normal_stress=SIGMA0)
+    args = {'velocity': 1.0, 'strain_amplitude': 0.08, 'normal_stress': SIGMA0}
     args.update(bad)
     with pytest.raises(ValueError):
         hysteresis_friction(PAYNE, THESIS, **args)

@@ -2,13 +2,12 @@
 
 import math
 
-import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from rubberfric_ros.core.viscoelastic import (AmplitudeLaw, IntrinsicTimeLaw, PayneFSLS,
-                                              StrainOnlyLaw, amplitude_sweep, frequency_sweep)
+import numpy as np
+import pytest
+from rubberfric_ros.core.viscoelastic import (amplitude_sweep, AmplitudeLaw, frequency_sweep,
+                                              IntrinsicTimeLaw, PayneFSLS, StrainOnlyLaw)
 
 PAYNE = PayneFSLS(E0=3e6, E1=8e6, tau=1.0, alpha=0.5, c=750.0, m=0.9)
 OMEGA = np.logspace(-4, 6, 201)
@@ -71,11 +70,11 @@ def test_strain_only_law_is_rate_independent():
     assert isinstance(StrainOnlyLaw(), AmplitudeLaw)
 
 
-@pytest.mark.parametrize('kwargs', [dict(E0=-1.0), dict(E1=0.0), dict(tau=math.nan),
-                                    dict(alpha=1.5), dict(alpha=0.0), dict(c=-1.0),
-                                    dict(m=0.0), dict(law='lion')])
+@pytest.mark.parametrize('kwargs', [{'E0': -1.0}, {'E1': 0.0}, {'tau': math.nan},
+                                    {'alpha': 1.5}, {'alpha': 0.0}, {'c': -1.0},
+                                    {'m': 0.0}, {'law': 'lion'}])
 def test_invalid_constants_rejected(kwargs):
-    base = dict(E0=3e6, E1=8e6, tau=1.0, alpha=0.5, c=750.0, m=0.9)
+    base = {'E0': 3e6, 'E1': 8e6, 'tau': 1.0, 'alpha': 0.5, 'c': 750.0, 'm': 0.9}
     base.update(kwargs)
     with pytest.raises(ValueError):
         PayneFSLS(**base)

@@ -13,7 +13,7 @@ NAMES = ('E0', 'E1', 'tau', 'alpha', 'c', 'm')
 
 
 def _synthetic(material, noise, seed):
-    """A DMA campaign: 9 frequencies 0.01-100 Hz times 6 amplitudes 0.1-20 %."""
+    """Return a DMA campaign: 9 frequencies 0.01-100 Hz times 6 amplitudes 0.1-20 %."""
     f, eps = np.meshgrid(np.logspace(-2, 2, 9), [0.001, 0.003, 0.01, 0.03, 0.08, 0.2])
     f, eps = f.ravel(), eps.ravel()
     rng = np.random.default_rng(seed)

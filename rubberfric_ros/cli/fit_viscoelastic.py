@@ -1,4 +1,5 @@
-"""``rubberfric fit viscoelastic CSV``: Payne constants (D1, D2) from DMA data.
+"""
+``rubberfric fit viscoelastic CSV``: Payne constants (D1, D2) from DMA data.
 
 Sources: :mod:`rubberfric_ros.core.viscoelastic_fit`; the command-line contract in design.md.
 ``cli/fit.py`` registers the ``fit viscoelastic`` subcommand (positional ``csv``, ``--json``)
@@ -12,7 +13,7 @@ from __future__ import annotations
 
 import argparse
 
-from rubberfric_ros.cli.common import UsageError, emit
+from rubberfric_ros.cli.common import emit, UsageError
 
 
 def _has_dest(parser: argparse.ArgumentParser, dest: str) -> bool:

@@ -1,4 +1,5 @@
-"""``rubberfric friction``: hysteresis friction against sliding speed (C1/C2, E2-E4).
+r"""
+``rubberfric friction``: hysteresis friction against sliding speed (C1/C2, E2-E4).
 
 Sources: the models of :mod:`rubberfric_ros.core.hysteresis` and :mod:`rubberfric_ros.core.flash`;
 the command-line contract in design.md ("Command line").
@@ -15,7 +16,7 @@ from __future__ import annotations
 import argparse
 import math
 
-from rubberfric_ros.cli.common import UsageError, emit, float_list
+from rubberfric_ros.cli.common import emit, float_list, UsageError
 
 DEFAULT_VISCOELASTIC = 'payne_illustrative'
 DEFAULT_SURFACE = 'thesis_sinusoid'
@@ -64,8 +65,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     th.add_argument('--temperature', type=float, default=293.15,
                     help='background temperature T0 [K] (default 293.15)')
     th.add_argument('--reference-temperature', type=float,
-                    help='DMA reference temperature TREF of the constants [K] (default: the '
-                         'preset\'s, else 293.15)')
+                    help='DMA reference temperature TREF of the constants [K] (default: '
+                         'that of the preset, else 293.15)')
     th.add_argument('--flash-temperature', action='store_true',
                     help='solve the flash temperature fixed point (E4)')
     th.add_argument('--sliding-distance', type=float,

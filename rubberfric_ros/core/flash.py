@@ -1,4 +1,5 @@
-"""Flash temperature of sliding rubber: Jaeger half-space heating and its fixed point (E2, E4).
+"""
+Flash temperature of sliding rubber: Jaeger half-space heating and its fixed point (E2, E4).
 
 Sources: Persson, J. Phys.: Condens. Matter 18 (2006) 7789 (flash temperature, E1); Jaeger,
 Proc. R. Soc. N.S.W. 76 (1942) 203 (surface flux into a half-space); thesis (Bhave 2016) section
@@ -12,14 +13,14 @@ E4: ``T_new = T0 + dT(T)``, ``T <- (T + T_new)/2`` until ``|T_new - T| < tol``.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from rubberfric_ros.core.hysteresis import (SelfAffineSurface, SinusoidSurface, Surface,
-                                            hysteresis_friction)
+from rubberfric_ros.core.hysteresis import (hysteresis_friction, SelfAffineSurface,
+                                            SinusoidSurface, Surface)
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
@@ -77,7 +78,8 @@ class FlashResult:
 
 def heating_time(surface: Surface, velocity: ArrayLike, sliding_distance: float = 0.1,
                  heating: str = 'block') -> np.ndarray:
-    """Return the heating time [s]: ``d / v`` (block) or ``lambda / (2 v)`` (asperity).
+    """
+    Return the heating time [s]: ``d / v`` (block) or ``lambda / (2 v)`` (asperity).
 
     Speed [m/s], sliding distance d [m]; for a self-affine surface the asperity scale is
     ``xi_parallel`` (the largest asperity).
@@ -115,7 +117,8 @@ def flash_temperature(material: PayneFSLS, surface: Surface, velocity: ArrayLike
                       sliding_distance: float = DEFAULT_SLIDING_DISTANCE,
                       heating: str = 'block', tolerance: float = 1e-6,
                       max_iterations: int = 500, method: str = 'relaxation') -> FlashResult:
-    """Return the self-consistent flash temperature and friction (E2 + E4), vectorised.
+    """
+    Return the self-consistent flash temperature and friction (E2 + E4), vectorised.
 
     Speed [m/s], amplitude [-], sigma0 [Pa], background T0 [K], d [m], tolerance [K]; the
     inputs broadcast. ``method='relaxation'`` is E4 exactly (``T <- (T + T_new)/2``);

@@ -1,4 +1,5 @@
-"""Precomputed hysteresis friction and flash temperature over (speed, amplitude, T0).
+"""
+Precomputed hysteresis friction and flash temperature over (speed, amplitude, T0).
 
 Sources: the models of :mod:`rubberfric_ros.core.hysteresis` (C1, C2) and
 :mod:`rubberfric_ros.core.flash` (E2-E4); ``reference/physics.md`` sections C and E.
@@ -19,9 +20,9 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike
 
-from rubberfric_ros.core.flash import (DEFAULT_SLIDING_DISTANCE, DEFAULT_WLF, ThermalProperties,
-                                       flash_temperature)
-from rubberfric_ros.core.hysteresis import Surface, hysteresis_friction
+from rubberfric_ros.core.flash import (DEFAULT_SLIDING_DISTANCE, DEFAULT_WLF, flash_temperature,
+                                       ThermalProperties)
+from rubberfric_ros.core.hysteresis import hysteresis_friction, Surface
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
@@ -42,7 +43,8 @@ def default_amplitudes() -> np.ndarray:
 
 
 def default_temperatures() -> np.ndarray:
-    """Return the default background-temperature axis: 273.15 .. 353.15 K every 2 K [K].
+    """
+    Return the default background-temperature axis: 273.15 .. 353.15 K every 2 K [K].
 
     Below about 260 K the illustrative Payne set sits on the glassy side of its loss peak,
     where the flash fixed point folds (the converged temperature jumps with T0); no table
@@ -52,7 +54,8 @@ def default_temperatures() -> np.ndarray:
 
 
 class FrictionLookup:
-    """One lookup: unpacks as ``(mu_hysteresis, flash_temperature)``; ``clamped`` is a flag.
+    """
+    One lookup: unpacks as ``(mu_hysteresis, flash_temperature)``; ``clamped`` is a flag.
 
     ``mu_hysteresis`` [-]; ``flash_temperature`` [K] (the background temperature when the table
     was built without flash heating); ``clamped`` True when any input was outside the grid.
@@ -134,7 +137,8 @@ class FrictionTable:
               speeds: Optional[ArrayLike] = None, amplitudes: Optional[ArrayLike] = None,
               temperatures: Optional[ArrayLike] = None, flash: bool = True,
               heating: str = 'block') -> FrictionTable:
-        """Evaluate the table over the grid (one vectorised fixed point for all nodes).
+        """
+        Evaluate the table over the grid (one vectorised fixed point for all nodes).
 
         ``wlf`` carries the DMA reference temperature; sigma0 [Pa]; d [m]; ``speeds`` [m/s],
         ``amplitudes`` [-], ``temperatures`` (background T0) [K] default to
@@ -159,12 +163,13 @@ class FrictionTable:
 
     @property
     def shape(self) -> tuple[int, int, int]:
-        """Return the grid shape (speeds, amplitudes, temperatures)."""
+        """Return the grid shape as (speeds, amplitudes, temperatures)."""
         return self.mu.shape
 
     def lookup(self, sliding_speed: float, strain_amplitude: float,
                temperature: float) -> FrictionLookup:
-        """Return mu_H [-] and flash temperature [K] at speed [m/s], amplitude [-], T0 [K].
+        """
+        Return mu_H [-] and flash temperature [K] at speed [m/s], amplitude [-], T0 [K].
 
         Plain-Python scalar path (trilinear in ln v, ln eps0, T0). Inputs outside the grid
         (including speed or amplitude <= 0) are clamped to the edge, with ``clamped`` True.

@@ -1,4 +1,5 @@
-"""Heinrich-Klueppel hysteresis friction: self-affine road (C1), sinusoid (C2), oracle (C3).
+"""
+Heinrich-Klueppel hysteresis friction: self-affine road (C1), sinusoid (C2), oracle (C3).
 
 Sources: Heinrich & Klueppel, Wear 265 (2008) 1052 and Rubber Chem. Technol. 73 (2000) 578;
 thesis (Bhave 2016) Eq. 5.4 and section 5.6 (lambda = 0.82 mm, h = 0.2 mm); reconstruction and
@@ -18,8 +19,8 @@ The strain amplitude enters only as the Payne input of E''.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 from typing import Optional, Union
 
 import numpy as np
@@ -79,7 +80,8 @@ class SinusoidSurface:
 
 @dataclass(frozen=True)
 class SelfAffineSurface:
-    """Self-affine road (C1).
+    """
+    Self-affine road (C1).
 
     ``fractal_dimension`` D in (2, 3); ``xi_parallel``, ``xi_perpendicular`` the correlation
     lengths [m]; ``cutoff`` lambda_min [m] (< xi_parallel); ``mean_penetration`` <z_p> [m].
@@ -135,7 +137,8 @@ class SelfAffineSurface:
         return np.where(inside, s0 * (w / w_min) ** (-self.exponent), 0.0)
 
     def spectral_weight(self) -> float:
-        """Return ``int_{w_min}^{w_max} S dw`` [-] in closed form (independent of speed).
+        """
+        Return ``int_{w_min}^{w_max} S dw`` [-] in closed form (independent of speed).
 
         ``= (1/2)(xi_perp/xi_par)^2 (1 - (lambda_min/xi_par)^(6-2D))``; it tends to
         ``(1/2)(xi_perp/xi_par)^2`` only as ``lambda_min -> 0`` (w_max -> infinity).
@@ -190,7 +193,8 @@ def _panel_nodes(length: float) -> tuple[np.ndarray, np.ndarray]:
 def self_affine_friction(material: PayneFSLS, surface: SelfAffineSurface, velocity: ArrayLike,
                          strain_amplitude: ArrayLike, normal_stress: float,
                          shift: ArrayLike = 1.0) -> np.ndarray:
-    """Return mu_H [-] of C1 at speed [m/s], amplitude [-], sigma0 [Pa], shift a_T [-].
+    """
+    Return mu_H [-] of C1 at speed [m/s], amplitude [-], sigma0 [Pa], shift a_T [-].
 
     The integral is taken in ``u = ln(w/w_min)`` (``dw = w du``) by composite Gauss-Legendre;
     the nodes in u are the same at every speed, so the sum is vectorised over all inputs.
@@ -221,7 +225,8 @@ def line_spectrum_friction(material: PayneFSLS, omega: ArrayLike, weight: float,
                            velocity: ArrayLike, strain_amplitude: ArrayLike,
                            normal_stress: float, mean_penetration: float,
                            shift: ArrayLike = 1.0) -> np.ndarray:
-    """Return C1 with ``S(w) = weight delta(w - omega)``: ``(1/2)(z_p/(sigma0 v)) w E'' W``.
+    """
+    Return C1 with ``S(w) = weight delta(w - omega)``: ``(1/2)(z_p/(sigma0 v)) w E'' W``.
 
     ``omega`` [rad/s], ``weight`` W [-], speed [m/s], sigma0 [Pa], <z_p> [m]. With
     ``omega = 2 pi v/lambda`` and ``W = (1/2)(h/lambda)^2`` this is exactly C2.
@@ -249,7 +254,8 @@ def hysteresis_friction(material: PayneFSLS, surface: Surface, velocity: ArrayLi
                         strain_amplitude: ArrayLike, normal_stress: float,
                         temperature: Optional[ArrayLike] = None,
                         wlf: Optional[WLF] = None) -> np.ndarray:
-    """Return mu_H [-] (C2 for a sinusoid, C1 for a self-affine surface).
+    """
+    Return mu_H [-] (C2 for a sinusoid, C1 for a self-affine surface).
 
     Speed [m/s], amplitude [-], sigma0 [Pa], rubber temperature [K] shifted by ``wlf`` (E3);
     with ``wlf`` or ``temperature`` None, E'' is taken at the DMA reference temperature.

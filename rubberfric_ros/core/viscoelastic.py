@@ -1,4 +1,5 @@
-"""Fractional standard linear solid with a Payne-effect amplitude law (tags D1, D2).
+"""
+Fractional standard linear solid with a Payne-effect amplitude law (tags D1, D2).
 
 Sources: Lion & Kardelky, Int. J. Plasticity 20 (2004) 1313 (fractional SLS with an intrinsic
 time); thesis (Bhave 2016) Eqs. 5.5-5.7; reconstruction and project conventions in
@@ -17,8 +18,8 @@ intrinsic-time term ``eps0 w t0`` is not shifted.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
+import math
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -83,7 +84,8 @@ def _check_positive(name: str, value: float) -> None:
 
 @dataclass(frozen=True)
 class PayneFSLS:
-    """Fractional SLS with a Payne amplitude law (D1 + D2).
+    """
+    Fractional SLS with a Payne amplitude law (D1 + D2).
 
     ``E0``, ``E1`` [Pa]; ``tau`` [s] (at the DMA reference temperature); ``alpha`` the
     fractional order in (0, 1]; ``c`` >= 0 and ``m`` > 0 the amplitude-law constants.

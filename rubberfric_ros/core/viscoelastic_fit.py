@@ -1,4 +1,5 @@
-"""Payne-effect constants (D1, D2) from DMA data by bounded, multi-start least squares.
+"""
+Payne-effect constants (D1, D2) from DMA data by bounded, multi-start least squares.
 
 Sources: the model of :mod:`rubberfric_ros.core.viscoelastic` (Lion & Kardelky 2004; thesis
 Eqs. 5.5-5.7 and Fig. 5.10, whose DMA data [88] were not found); ``reference/physics.md`` D.
@@ -17,16 +18,15 @@ The first column may instead be ``angular_frequency_rad_s``; frequency in Hz is 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 from pathlib import Path
 from typing import Union
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy import optimize
-
 from rubberfric_ros.core.viscoelastic import PayneFSLS
+from scipy import optimize
 
 __all__ = ['DmaData', 'ViscoelasticFit', 'read_dma_csv', 'parse_dma_csv', 'fit_payne',
            'PARAMETER_NAMES', 'MIN_ROWS']
@@ -52,7 +52,8 @@ class DmaData:
 
 @dataclass(frozen=True)
 class ViscoelasticFit:
-    """Fitted constants and misfit.
+    """
+    Fitted constants and misfit.
 
     ``rms_log_error`` the RMS of the log residuals [-] (about the RMS relative error);
     ``max_rel_error`` the largest |model/data - 1| over E' and E'' [-]; ``log_std_error`` the
@@ -72,8 +73,8 @@ class ViscoelasticFit:
         out = {name: float(getattr(self.material, name)) for name in PARAMETER_NAMES}
         out.update(rms_log_error=self.rms_log_error, max_rel_error=self.max_rel_error,
                    n_points=self.n_points,
-                   std_error={k: v for k, v in zip(('ln_E0', 'ln_E1', 'ln_tau', 'alpha',
-                                                     'ln_c', 'm'), self.log_std_error)})
+                   std_error=dict(zip(('ln_E0', 'ln_E1', 'ln_tau', 'alpha', 'ln_c', 'm'),
+                                      self.log_std_error)))
         return out
 
 
@@ -106,8 +107,8 @@ def parse_dma_csv(text: str, name: str = '<csv>') -> DmaData:
         if not all(math.isfinite(x) for x in values):
             raise ValueError(f'{name}:{number}: non-finite value in {line!r}')
         if not all(x > 0 for x in values):
-            raise ValueError(f'{name}:{number}: frequency, strain amplitude, E\' and E\'\' '
-                             f'must all be > 0, got {line!r}')
+            raise ValueError(f'{name}:{number}: frequency, strain amplitude, storage and loss '
+                             f'moduli must all be > 0, got {line!r}')
         rows.append(values)
     if scale is None:
         raise ValueError(f'{name}: empty file (no header, no data)')
@@ -151,7 +152,8 @@ def _first_guess(data: DmaData) -> np.ndarray:
 
 def fit_payne(omega: ArrayLike, strain_amplitude: ArrayLike, storage: ArrayLike,
               loss: ArrayLike, starts: int = 12, seed: int = 0) -> ViscoelasticFit:
-    """Fit (E0 [Pa], E1 [Pa], tau [s], alpha, c, m) to E', E'' [Pa] at w [rad/s], eps0 [-].
+    """
+    Fit (E0 [Pa], E1 [Pa], tau [s], alpha, c, m) to E', E'' [Pa] at w [rad/s], eps0 [-].
 
     ``starts`` local least-squares runs (the first from a data-based guess, the others drawn
     uniformly inside the bounds with ``seed``); the lowest cost wins.

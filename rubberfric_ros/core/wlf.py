@@ -1,4 +1,5 @@
-"""Williams-Landel-Ferry time-temperature shift and re-referencing (tag E3).
+"""
+Williams-Landel-Ferry time-temperature shift and re-referencing (tag E3).
 
 Sources: Williams, Landel & Ferry, J. Am. Chem. Soc. 77 (1955) 3701 (universal constants 17.44 and
 51.6 K about Tg); thesis (Bhave 2016) section 5.7; ``reference/physics.md`` E3.
@@ -10,8 +11,8 @@ multiplies the relaxation time, ``tau(T) = a_T tau(T_ref)``.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 from numpy.typing import ArrayLike

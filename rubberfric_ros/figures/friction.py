@@ -1,4 +1,5 @@
-"""Thesis figures 5.11-5.15 recomputed: Payne effect, hysteresis friction, flash temperature.
+"""
+Thesis figures 5.11-5.15 recomputed: Payne effect, hysteresis friction, flash temperature.
 
 Sources: thesis (Bhave 2016) section 5.6-5.8; the illustrative Payne set (physics.md D2, [G]:
 the NR/BR/N220 fit of [88] was not found) on the thesis sinusoid (lambda 0.82 mm, h 0.2 mm),
@@ -14,13 +15,13 @@ import os
 from pathlib import Path
 from typing import Callable
 
-import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+import numpy as np
 
 from rubberfric_ros.core.flash import flash_temperature
-from rubberfric_ros.core.hysteresis import SinusoidSurface, hysteresis_friction
-from rubberfric_ros.core.viscoelastic import PayneFSLS, amplitude_sweep, frequency_sweep
+from rubberfric_ros.core.hysteresis import hysteresis_friction, SinusoidSurface
+from rubberfric_ros.core.viscoelastic import amplitude_sweep, frequency_sweep, PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
 __all__ = ['make_all', 'FIGURES']
