@@ -1,4 +1,5 @@
-"""Named presets (materials, tire cases, viscoelastic sets, surfaces) from ``config/*.yaml``.
+"""
+Named presets (materials, tire cases, viscoelastic sets, surfaces) from ``config/*.yaml``.
 
 Each preset file maps a name to a flat mapping of SI values plus a ``label`` and a ``source``.
 Files are found in the source checkout first, then in the installed share folder, so the command
@@ -7,8 +8,8 @@ line works from a clone and from an install alike.
 
 import functools
 import os
-import sys
 from pathlib import Path
+import sys
 
 import yaml
 

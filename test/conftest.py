@@ -1,13 +1,14 @@
-"""Test-wide environment: localhost-only DDS discovery, a private domain id, a temp log folder.
+"""
+Test-wide environment: localhost-only DDS discovery, a private domain id, a temp log folder.
 
 This runs before any test module imports rclpy. Default DDS discovery multicasts off the machine,
 which these tests must never do, so the range is forced to LOCALHOST here and in the Makefile.
 """
 
 import os
+from pathlib import Path
 import sys
 import tempfile
-from pathlib import Path
 
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 # A domain id of our own, derived from the process id, so parallel runs do not hear each other.

@@ -1,12 +1,12 @@
-"""Lint: ament_flake8 and ament_pep257 over the package, tests, benchmarks and tools.
+"""
+Lint: ament_flake8 and ament_pep257 over the package, tests, benchmarks and tools.
 
 These are the linters of ros2/examples, with the ament configuration (line length 99, Google
 import order, single quotes, PEP 257 docstrings in the ament convention).
 """
 
-import pytest
-
 from conftest import REPO_ROOT
+import pytest
 
 LINTED = [
     p for p in ('rubberfric_ros', 'test', 'bench', 'tools', 'launch', 'setup.py')

@@ -1,4 +1,5 @@
-"""Rewrite build-container Python paths in the ROS wheels' exported CMake files.
+"""
+Rewrite build-container Python paths in the ROS wheels' exported CMake files.
 
 The ros-jazzy message wheels export CMake targets whose include directories name the Python of
 the container that built them (``/opt/python/cpXY-cpXY/...``). Configuring an interface package
@@ -7,10 +8,10 @@ environment's Python headers and numpy include folder. Idempotent; run after eve
 ROS wheels. Usage: ``python tools/fix_ros_cmake_paths.py PREFIX``.
 """
 
+from pathlib import Path
 import re
 import sys
 import sysconfig
-from pathlib import Path
 
 import numpy
 

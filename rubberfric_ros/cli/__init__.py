@@ -1,4 +1,5 @@
-"""The ``rubberfric`` command line: curves, fits, friction, figures and synthetic bags.
+"""
+The ``rubberfric`` command line: curves, fits, friction, figures and synthetic bags.
 
 Each subcommand lives in its own module with two functions, ``add_parser(subparsers)`` and
 ``run(args) -> int``. A user mistake (:class:`UsageError`, :class:`ValueError`, a missing file)
