@@ -105,7 +105,8 @@ def _solve_u(material, c, q):
     if np.ndim(c) == 0 and np.ndim(q) == 0:
         return np.asarray(_solve_u_scalar(material, float(c), float(q)))
     if np.ndim(q) == 0 and np.size(c) >= _TABLE_MIN_SIZE and material.is_stiffening:
-        return _solve_u_table(material, np.asarray(c, dtype=float), float(q))
+        c = np.asarray(c, dtype=float)
+        return _solve_u_table(material, c.ravel(), float(q)).reshape(c.shape)
     return _solve_u_newton(material, c, q)
 
 
@@ -126,7 +127,7 @@ def _solve_u_newton(material, c, q):
 
 @functools.lru_cache(maxsize=64)
 def _breakaway_table(material, q):
-    """Return (c_end, u_k, h du/dc_k) on a uniform grid of c in [0, c_end] (stiffening laws)."""
+    """Return (c_end, Hermite coefficients per interval) of u(c) on [0, c_end] (stiffening)."""
     c_end = q / material.mu0
     c = np.linspace(0.0, c_end, _TABLE_NODES + 1)
     u = _solve_u_newton(material, c, q)
@@ -134,25 +135,25 @@ def _breakaway_table(material, q):
     x1 = 1.0 + g * g / 3.0
     phi = sum(m * x1 ** (a - 1.0) for m, a in material._terms())
     dphi = sum(m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0) for m, a in material._terms())
-    # Implicit derivative of h(u, c) = 0.
-    slope = -(phi + g * dphi) / (c * c * dphi + q)
-    step = c_end / _TABLE_NODES
-    return c_end, u, slope * step
+    # Implicit derivative of h(u, c) = 0, scaled to one interval.
+    d = -(phi + g * dphi) / (c * c * dphi + q) * (c_end / _TABLE_NODES)
+    u0, u1, d0, d1 = u[:-1], u[1:], d[:-1], d[1:]
+    coef = np.zeros((_TABLE_NODES + 1, 4))
+    coef[:-1] = np.column_stack([u0, d0, 3.0 * (u1 - u0) - 2.0 * d0 - d1,
+                                 2.0 * (u0 - u1) + d0 + d1])
+    # The extra last row (all zero) is full sliding, c >= c_end.
+    return c_end, coef
 
 
 def _solve_u_table(material, c, q):
     # Cubic Hermite interpolation of the exact root at the nodes, with its exact slope: the
-    # interpolation error is below 1e-12 and this is 5-10x cheaper than Newton on large arrays.
-    c_end, u_k, d_k = _breakaway_table(material, q)
+    # interpolation error is below 1e-10 and this is several times cheaper than Newton.
+    c_end, coef = _breakaway_table(material, q)
     t = c * (_TABLE_NODES / c_end)
-    i = np.minimum(t.astype(np.intp), _TABLE_NODES - 1)
+    i = np.minimum(t, _TABLE_NODES).astype(np.intp)
     f = t - i
-    u0, u1 = u_k[i], u_k[i + 1]
-    d0, d1 = d_k[i], d_k[i + 1]
-    f2 = f * f
-    f3 = f2 * f
-    u = u0 + f * d0 + f2 * (3.0 * (u1 - u0) - 2.0 * d0 - d1) + f3 * (2.0 * (u0 - u1) + d0 + d1)
-    return np.where(c >= c_end, 0.0, u)
+    row = coef[i]
+    return ((row[:, 3] * f + row[:, 2]) * f + row[:, 1]) * f + row[:, 0]
 
 
 def _h_and_slope(terms, c, q, u):
