@@ -11,7 +11,7 @@ from rubberfric_ros.core.estimator import EstimatorConfig, Status, SteeringSampl
     TireEstimator, TreadProfile, VelocitySample
 from rubberfric_ros.core.flash import flash_temperature
 from rubberfric_ros.core.kinematics import slip_state, wheel_frame_velocity
-from rubberfric_ros.core.params import estimator_yaml, PARAMETERS
+from rubberfric_ros.core.params import estimator_yaml, markdown_table, PARAMETERS
 import yaml
 
 R = 0.3
@@ -58,6 +58,12 @@ def test_config_yaml_holds_every_parameter_with_its_default():
     assert text == estimator_yaml(), 'regenerate config/estimator.yaml from params.py'
     values = flatten(yaml.safe_load(text)['/**']['ros__parameters'])
     assert values == {spec.name: spec.default for spec in PARAMETERS}
+
+
+def test_node_doc_parameter_table_is_current():
+    text = (REPO_ROOT / 'docs' / 'node.md').read_text()
+    table = text.split('<!-- parameters:begin -->\n')[1].split('<!-- parameters:end -->')[0]
+    assert table == markdown_table(), 'regenerate the table in docs/node.md from params.py'
 
 
 @pytest.mark.parametrize('name, value, words', [

@@ -16,7 +16,7 @@ from typing import Optional, Union
 
 __all__ = ['ParamSpec', 'PARAMETERS', 'PARAMETERS_BY_NAME', 'SLIDING_FRICTION_MODES',
            'INPUT_QOS_MODES', 'FLASH_HEATING_MODES', 'attribute_name', 'check_value',
-           'estimator_yaml']
+           'estimator_yaml', 'markdown_table']
 
 Value = Union[float, int, str, bool]
 
@@ -207,4 +207,19 @@ def estimator_yaml() -> str:
             limits = ''
         lines.append(f'{indent}# {spec.description}{limits}')
         lines.append(f'{indent}{leaf}: {_yaml_value(spec.default)}')
+    return '\n'.join(lines) + '\n'
+
+
+def markdown_table() -> str:
+    """Return the parameter table in markdown (docs/node.md embeds it; a test checks it)."""
+    lines = ['| name | default | range | description |', '|---|---|---|---|']
+    for spec in PARAMETERS:
+        if spec.kind is float:
+            limits = f'[{spec.minimum:g}, {spec.maximum:g}]'
+        elif spec.choices:
+            limits = ' / '.join(f'`{c}`' for c in spec.choices)
+        else:
+            limits = 'text'
+        default = f"`'{spec.default}'`" if isinstance(spec.default, str) else f'{spec.default:g}'
+        lines.append(f'| `{spec.name}` | {default} | {limits} | {spec.description} |')
     return '\n'.join(lines) + '\n'
