@@ -93,12 +93,15 @@ def test_self_affine_flash():
 
 
 @pytest.mark.parametrize('kwargs', [{'heating': 'bulk'}, {'sliding_distance': -1.0},
+                                    {'velocity': 0.0}, {'velocity': [1.0, -2.0]},
                                     {'tolerance': 0.0}, {'max_iterations': 0},
                                     {'background_temperature': 100.0},
                                     {'background_temperature': math.nan}])
 def test_invalid_arguments(kwargs):
+    args = {'velocity': 1.0}
+    args.update(kwargs)
     with pytest.raises(ValueError):
-        flash_temperature(PAYNE, THESIS, 1.0, 0.08, SIGMA0, **kwargs)
+        flash_temperature(PAYNE, THESIS, strain_amplitude=0.08, normal_stress=SIGMA0, **args)
 
 
 @settings(max_examples=40, deadline=None)

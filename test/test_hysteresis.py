@@ -144,6 +144,13 @@ def test_invalid_inputs(bad):
         hysteresis_friction(PAYNE, THESIS, **args)
 
 
+def test_temperature_needs_wlf():
+    with pytest.raises(ValueError, match='WLF'):
+        hysteresis_friction(PAYNE, THESIS, 1.0, 0.08, SIGMA0, 313.15)
+    hot = hysteresis_friction(PAYNE, THESIS, 1.0, 0.08, SIGMA0, 313.15, WLF.universal())
+    assert float(hot) < float(hysteresis_friction(PAYNE, THESIS, 1.0, 0.08, SIGMA0))
+
+
 def test_invalid_surfaces():
     with pytest.raises(ValueError):
         SinusoidSurface(-1e-3, 1e-4)

@@ -139,6 +139,8 @@ def flash_temperature(material: PayneFSLS, surface: Surface, velocity: ArrayLike
                                      np.asarray(background_temperature, dtype=float))
     shape = v.shape
     v, eps, t0 = v.ravel(), eps.ravel(), t0.ravel()
+    if not np.all(np.isfinite(v) & (v > 0.0)):
+        raise ValueError(f'velocity must be finite and > 0 m/s, got {velocity!r}')
     if not np.all(np.isfinite(t0)):
         raise ValueError(f'background_temperature must be finite, got {background_temperature!r}')
     wlf.log10_shift(t0)  # rejects a background temperature in the WLF singular range early

@@ -151,9 +151,17 @@ Surface = Union[SinusoidSurface, SelfAffineSurface]
 
 
 def shift_factor(temperature: Optional[ArrayLike], wlf: Optional[WLF]) -> np.ndarray:
-    """Return a_T [-] at temperature [K]; 1 when ``wlf`` or ``temperature`` is None."""
-    if wlf is None or temperature is None:
+    """
+    Return a_T [-] at temperature [K]; 1 when ``temperature`` is None.
+
+    A temperature without a WLF law raises ValueError: silently evaluating at the DMA reference
+    temperature would hide the mistake.
+    """
+    if temperature is None:
         return np.asarray(1.0)
+    if wlf is None:
+        raise ValueError('a temperature needs a WLF shift law (wlf=WLF.universal(T_ref)); '
+                         'pass temperature=None to evaluate at the DMA reference temperature')
     return wlf.shift(temperature)
 
 
@@ -258,7 +266,8 @@ def hysteresis_friction(material: PayneFSLS, surface: Surface, velocity: ArrayLi
     Return mu_H [-] (C2 for a sinusoid, C1 for a self-affine surface).
 
     Speed [m/s], amplitude [-], sigma0 [Pa], rubber temperature [K] shifted by ``wlf`` (E3);
-    with ``wlf`` or ``temperature`` None, E'' is taken at the DMA reference temperature.
+    with ``temperature`` None, E'' is taken at the DMA reference temperature (a temperature
+    without ``wlf`` raises ValueError).
     """
     a_t = shift_factor(temperature, wlf)
     if isinstance(surface, SinusoidSurface):
