@@ -138,10 +138,10 @@ def _breakaway_table(material, q):
     # Implicit derivative of h(u, c) = 0, scaled to one interval.
     d = -(phi + g * dphi) / (c * c * dphi + q) * (c_end / _TABLE_NODES)
     u0, u1, d0, d1 = u[:-1], u[1:], d[:-1], d[1:]
-    coef = np.zeros((_TABLE_NODES + 1, 4))
-    coef[:-1] = np.column_stack([u0, d0, 3.0 * (u1 - u0) - 2.0 * d0 - d1,
-                                 2.0 * (u0 - u1) + d0 + d1])
-    # The extra last row (all zero) is full sliding, c >= c_end.
+    # One contiguous row per power of f (np.take on 1-D rows is the fastest gather); the extra
+    # last column (all zero) is full sliding, c >= c_end.
+    coef = np.zeros((4, _TABLE_NODES + 1))
+    coef[:, :-1] = [u0, d0, 3.0 * (u1 - u0) - 2.0 * d0 - d1, 2.0 * (u0 - u1) + d0 + d1]
     return c_end, coef
 
 
@@ -150,10 +150,15 @@ def _solve_u_table(material, c, q):
     # interpolation error is below 1e-10 and this is several times cheaper than Newton.
     c_end, coef = _breakaway_table(material, q)
     t = c * (_TABLE_NODES / c_end)
-    i = np.minimum(t, _TABLE_NODES).astype(np.intp)
-    f = t - i
-    row = coef[i]
-    return ((row[:, 3] * f + row[:, 2]) * f + row[:, 1]) * f + row[:, 0]
+    np.minimum(t, _TABLE_NODES, out=t)
+    i = t.astype(np.intp)
+    f = t
+    f -= i
+    u = coef[3].take(i)
+    for k in (2, 1, 0):
+        u *= f
+        u += coef[k].take(i)
+    return u
 
 
 def _h_and_slope(terms, c, q, u):
@@ -266,6 +271,9 @@ def _adhesion_moment(material, patch, c, u):
 
 def _pure(material, patch, slip, mu, stiffness, with_moment=True):
     """Shared longitudinal/lateral evaluation for a slip magnitude; returns F, Mz, u, ratio."""
+    if not with_moment and np.ndim(mu) == 0 and np.ndim(slip) > 0:
+        return _pure_force_only(material, patch, np.asarray(slip, dtype=float), float(mu),
+                                stiffness)
     fz, length = patch.normal_load, patch.length
     # Slips below 1e-100 would underflow c^2 below; their forces are zero to round-off anyway.
     slip = np.where(slip < _TINY_SLIP, 0.0, slip)
@@ -286,6 +294,46 @@ def _pure(material, patch, slip, mu, stiffness, with_moment=True):
     return force, moment, u, ratio
 
 
+def _pure_force_only(material, patch, slip, mu, stiffness):
+    """Return _pure's (F, None, u, ratio) for a slip array and one mu, with few temporaries.
+
+    Same formulas as _pure; in-place arithmetic keeps the 100 000-point curve of the benchmark
+    within a few times the Magic Formula.
+    """
+    tiny = slip < _TINY_SLIP
+    if np.any(tiny & (slip != 0)):
+        slip = np.where(tiny, 0.0, slip)
+    mu_fz = mu * patch.normal_load
+    c = slip * (patch.length / patch.tread_thickness)
+    u = _solve_u(material, c, 4.0 * mu * patch.mean_pressure)
+    energy = material.shear_energy(c * u)
+    force = np.divide(energy, c, out=np.zeros_like(c), where=c > 0)
+    force *= patch.width * patch.length
+    # + mu Fz (1 - 3 u^2 + 2 u^3), written as ((2u - 3) u^2 + 1); zero at zero slip (u = 1).
+    share = 2.0 * u
+    share -= 3.0
+    share *= u
+    share *= u
+    share += 1.0
+    share *= mu_fz
+    force += share
+    # Linear Gim (A4, A5) with the same stiffness, for linear_ratio.
+    u_lin = slip * (-stiffness / (3.0 * mu_fz))
+    u_lin += 1.0
+    np.maximum(u_lin, 0.0, out=u_lin)
+    linear = u_lin * u_lin
+    lin_share = 2.0 * u_lin
+    lin_share -= 3.0
+    lin_share *= linear
+    lin_share += 1.0
+    lin_share *= mu_fz
+    linear *= slip
+    linear *= stiffness
+    linear += lin_share
+    ratio = np.divide(force, linear, out=np.ones_like(force), where=slip > 0)
+    return force, None, u, ratio
+
+
 def longitudinal_force(material: LopezPamies, patch: ContactPatch, slip) -> BrushResult:
     """
     Return Fx [N] for slip ratio S_s in [0, 1] with the nonlinear law and tread L0 (B5).
@@ -296,7 +344,9 @@ def longitudinal_force(material: LopezPamies, patch: ContactPatch, slip) -> Brus
     force, _, u, ratio = _pure(material, patch, s, patch.mu, linear_stiffness(material, patch),
                                with_moment=False)
     g_max = adhesion_strain_cap(material, patch)
-    return BrushResult(force, u, np.full_like(force, g_max), ratio, np.zeros_like(force))
+    # Read-only broadcasts: constant columns need no memory.
+    return BrushResult(force, u, np.broadcast_to(g_max, force.shape),
+                       ratio, np.broadcast_to(0.0, force.shape))
 
 
 def lateral_force(material: LopezPamies, patch: ContactPatch, slip_angle) -> BrushResult:

@@ -122,7 +122,8 @@ def _worst(values, limit):
 def check_slip(slip) -> np.ndarray:
     """Return ``slip`` [-] as an array; raise ValueError outside [0, 1]."""
     s = np.asarray(slip, dtype=float)
-    if np.any(~((s >= 0) & (s <= 1))):
+    # min/max are NaN if any value is, so NaN fails the test too.
+    if s.size and not (s.min() >= 0 and s.max() <= 1):
         bad = np.atleast_1d(s)[~((np.atleast_1d(s) >= 0) & (np.atleast_1d(s) <= 1))][0]
         raise ValueError(f'slip must be in [0, 1], got {bad!r}')
     return s
