@@ -295,7 +295,8 @@ def _pure(material, patch, slip, mu, stiffness, with_moment=True):
 
 
 def _pure_force_only(material, patch, slip, mu, stiffness):
-    """Return _pure's (F, None, u, ratio) for a slip array and one mu, with few temporaries.
+    """
+    Return _pure's (F, None, u, ratio) for a slip array and one mu, with few temporaries.
 
     Same formulas as _pure; in-place arithmetic keeps the 100 000-point curve of the benchmark
     within a few times the Magic Formula.
