@@ -2,6 +2,8 @@
 
 import math
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
 import numpy as np
 import pytest
 from rubberfric_ros.core.flash import flash_temperature
@@ -99,3 +101,19 @@ def test_self_affine_table_small_grid():
 def test_bad_axes_rejected(kwargs):
     with pytest.raises(ValueError):
         FrictionTable.build(PAYNE, THESIS, normal_stress=SIGMA0, **kwargs)
+
+
+@settings(max_examples=15, deadline=None)
+@given(e0=st.floats(5e5, 2e7), e1=st.floats(5e5, 3e7), tau=st.floats(1e-4, 1e2),
+       alpha=st.floats(0.1, 1.0), c=st.floats(0.0, 2e3), m=st.floats(0.2, 1.5),
+       sigma0=st.floats(5e4, 5e5))
+def test_property_table_finite_positive_and_exact_at_nodes(e0, e1, tau, alpha, c, m, sigma0):
+    mat = PayneFSLS(e0, e1, tau, alpha, c, m)
+    speeds = np.logspace(-4, 1.5, 12)
+    tab = FrictionTable.build(mat, THESIS, normal_stress=sigma0, speeds=speeds,
+                              amplitudes=[0.01, 0.08], temperatures=[283.15, 303.15])
+    assert np.all(np.isfinite(tab.mu)) and np.all(tab.mu > 0)
+    assert np.all(tab.temperature >= tab.temperatures[None, None, :] - 1e-9)
+    hit = tab.lookup(speeds[5], 0.08, 303.15)
+    direct = flash_temperature(mat, THESIS, speeds[5], 0.08, sigma0, 303.15, method='robust')
+    assert hit.mu_hysteresis == pytest.approx(float(direct.mu), rel=1e-9)
