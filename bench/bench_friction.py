@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from rubberfric_ros.core.flash import flash_temperature  # noqa: E402
 from rubberfric_ros.core.friction_table import FrictionTable  # noqa: E402
-from rubberfric_ros.core.hysteresis import SinusoidSurface  # noqa: E402
+from rubberfric_ros.core.hysteresis import SelfAffineSurface, SinusoidSurface  # noqa: E402
 from rubberfric_ros.core.viscoelastic import PayneFSLS  # noqa: E402
 
 PAYNE = PayneFSLS(E0=3e6, E1=8e6, tau=1.0, alpha=0.5, c=750.0, m=0.9)
@@ -67,6 +67,8 @@ def main() -> int:
     baseline_np = _repeat(lambda: np.exp(speeds), 2000)
     build = _repeat(lambda: FrictionTable.build(PAYNE, SURFACE, normal_stress=SIGMA0), 5)
     table = FrictionTable.build(PAYNE, SURFACE, normal_stress=SIGMA0)
+    road = SelfAffineSurface.with_closure(2.25, 1e-3, 0.5e-3, 0.1e-3)
+    build_affine = _repeat(lambda: FrictionTable.build(PAYNE, road, normal_stress=SIGMA0), 3)
 
     rng = np.random.default_rng(0)
     n = 20000
@@ -100,6 +102,9 @@ def main() -> int:
          statistics.median(curve_robust) / statistics.median(baseline_np)),
         (f'table build {table.shape} = {table.mu.size} nodes', statistics.median(build) * us,
          max(build) * us, statistics.median(build) / statistics.median(baseline_np)),
+        ('table build, self-affine road (same grid)', statistics.median(build_affine) * us,
+         max(build_affine) * us,
+         statistics.median(build_affine) / statistics.median(baseline_np)),
     ]
     print('| measurement | median [us] | p99 (max for build) [us] | ratio to its baseline |')
     print('|---|---|---|---|')
