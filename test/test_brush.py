@@ -313,3 +313,16 @@ def test_properties_combined_within_friction_circle(mat, patch, s, alpha):
     assert np.sign(float(r.fx)) == np.sign(s) or float(r.fx) == 0
     assert np.sign(float(r.fy)) == np.sign(alpha) or float(r.fy) == 0
     assert math.isfinite(float(r.mz)) and 0 <= float(r.adhesion_fraction) <= 1
+
+
+@pytest.mark.parametrize('mat', ALL)
+@pytest.mark.parametrize('gamma_deg', [-3.0, 2.0, 40.0])
+def test_scalar_and_array_paths_agree_with_camber(mat, gamma_deg):
+    gamma = math.radians(gamma_deg)
+    for s, alpha in ((0.02, 0.01), (0.0, 0.0), (-0.3, 0.1)):
+        one = brush.combined_slip(mat, TABLE3, s, alpha, camber=gamma, mu=np.float64(0.9))
+        many = brush.combined_slip(mat, TABLE3, np.array([s]), np.array([alpha]),
+                                   camber=np.array([gamma]), mu=0.9)
+        for name in ('fx', 'fy', 'mz', 'adhesion_fraction', 'g_max', 'linear_ratio'):
+            assert float(getattr(one, name)) == pytest.approx(float(getattr(many, name)[0]),
+                                                              rel=1e-10, abs=1e-9)

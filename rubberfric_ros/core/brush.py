@@ -484,9 +484,10 @@ def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_a
     linear_ratio compares |F_xy| with linear Gim of the same mu0.
     """
     mu = patch.mu if mu is None else mu
-    if isinstance(slip_ratio, (float, int)) and isinstance(slip_angle, (float, int)) \
-            and isinstance(mu, (float, int)) and camber == 0:
-        return _combined_scalar(material, patch, float(slip_ratio), float(slip_angle), float(mu))
+    if np.ndim(slip_ratio) == 0 and np.ndim(slip_angle) == 0 and np.ndim(mu) == 0 \
+            and np.ndim(camber) == 0:
+        return _combined_scalar(material, patch, float(slip_ratio), float(slip_angle), float(mu),
+                                float(camber))
     s, sa = slip_components(slip_ratio, slip_angle)
     if np.ndim(mu) == 0:
         if not (math.isfinite(mu) and mu > 0):
@@ -539,49 +540,100 @@ def stress_profile(material: LopezPamies, patch: ContactPatch, slip, xi) -> np.n
     return np.where(u <= u_b, adhesion, sliding)
 
 
-def _combined_scalar(material, patch, s, alpha, mu):
-    """Return combined_slip for plain floats without camber, in float arithmetic (node path)."""
+def _combined_scalar(material, patch, s, alpha, mu, camber):
+    """Return combined_slip for plain numbers, in float arithmetic (the node's per-cycle path)."""
     from scipy.special import hyp2f1
     if not abs(s) <= 1.0:
         raise ValueError(f'slip_ratio must be in [-1, 1], got {s!r}')
     if not abs(alpha) < 0.5 * math.pi:
         raise ValueError(f'slip_angle must be in (-pi/2, pi/2) rad, got {alpha!r}')
+    if not abs(camber) < 0.5 * math.pi:
+        raise ValueError(f'camber must be in (-pi/2, pi/2) rad, got {camber!r}')
     if not (math.isfinite(mu) and mu > 0):
         raise ValueError(f'mu must be > 0, got {mu!r}')
     sa = math.tan(alpha) * (1.0 - s if s > 0 else 1.0)
     magnitude = math.hypot(s, sa)
-    if magnitude < _TINY_SLIP:
-        s = sa = magnitude = 0.0
     fz, w, length = patch.normal_load, patch.width, patch.length
     p_m = patch.mean_pressure
-    g_max = _strain_cap_cached(material, mu * p_m)
-    if magnitude == 0.0:
-        zero = np.asarray(0.0)
-        return CombinedResult(zero, zero, zero, np.asarray(1.0), np.asarray(g_max),
-                              np.asarray(1.0))
-    c = magnitude * length / patch.tread_thickness
     q = 4.0 * mu * p_m
-    u = _solve_u_scalar(material, c, q)
-    g = c * u
-    x = g * g / 3.0
-    energy = 0.0
-    moment_integral = 0.0
-    for m, a in material._terms():
-        energy += 1.5 * m / a * math.expm1(a * math.log1p(x))
-        moment_integral += m * g ** 3 / 3.0 * (1.0 if a == 1.0 else hyp2f1(1.0 - a, 1.5, 2.5, -x))
-    mu_fz = mu * fz
-    share = 1.0 - 3.0 * u * u + 2.0 * u ** 3
-    force = w * length * energy / c + mu_fz * share
-    moment = w * length * length * (energy / (2.0 * c) - moment_integral / (c * c)) \
-        - 1.5 * length * mu_fz * (u * (1.0 - u)) ** 2
-    stiffness = linear_stiffness(material, patch)
-    u_lin = max(0.0, 1.0 - stiffness * magnitude / (3.0 * mu_fz))
-    linear = stiffness * magnitude * u_lin ** 2 \
-        + mu_fz * (1.0 - 3.0 * u_lin ** 2 + 2.0 * u_lin ** 3)
-    cos_t, sin_t = s / magnitude, sa / magnitude
-    return CombinedResult(np.asarray(force * cos_t), np.asarray(force * sin_t),
-                          np.asarray(moment * sin_t), np.asarray(u), np.asarray(g_max),
-                          np.asarray(force / linear))
+    g_max = _strain_cap_cached(material, mu * p_m)
+    fx = fy = mz = 0.0
+    u = ratio = 1.0
+    if magnitude >= _TINY_SLIP:
+        c = magnitude * length / patch.tread_thickness
+        u = _solve_u_scalar(material, c, q)
+        g = c * u
+        x = g * g / 3.0
+        energy = 0.0
+        moment_integral = 0.0
+        for m, a in material._terms():
+            energy += 1.5 * m / a * math.expm1(a * math.log1p(x))
+            moment_integral += m * g ** 3 / 3.0 * (
+                1.0 if a == 1.0 else hyp2f1(1.0 - a, 1.5, 2.5, -x))
+        mu_fz = mu * fz
+        force = w * length * energy / c + mu_fz * (1.0 - 3.0 * u * u + 2.0 * u ** 3)
+        moment = w * length * length * (energy / (2.0 * c) - moment_integral / (c * c)) \
+            - 1.5 * length * mu_fz * (u * (1.0 - u)) ** 2
+        stiffness = linear_stiffness(material, patch)
+        u_lin = max(0.0, 1.0 - stiffness * magnitude / (3.0 * mu_fz))
+        linear = stiffness * magnitude * u_lin ** 2 \
+            + mu_fz * (1.0 - 3.0 * u_lin ** 2 + 2.0 * u_lin ** 3)
+        cos_t, sin_t = s / magnitude, sa / magnitude
+        fx, fy, mz, ratio = force * cos_t, force * sin_t, moment * sin_t, force / linear
+    if camber != 0.0:
+        kappa = float(_camber_kappa(patch, camber))
+        fy += math.copysign(_camber_integral_scalar(material, patch, kappa, q, u), camber)
+    return CombinedResult(np.asarray(fx), np.asarray(fy), np.asarray(mz), np.asarray(u),
+                          np.asarray(g_max), np.asarray(ratio))
+
+
+def _camber_integral_scalar(material, patch, kappa, q, u_end):
+    """Return _camber_integral's force [N] for floats (crossing by float Newton)."""
+    alphas = [a for _, a in material._terms()]
+    if not (all(a >= 1.0 for a in alphas) or all(a <= 1.0 for a in alphas)) or kappa <= 0:
+        force, _ = _camber_integral(material, patch, kappa, q, u_end)
+        return float(force)
+    stiff = material.is_stiffening
+    terms = material._terms()
+    mu0 = material.mu0
+    target = q / kappa
+    g_end = 0.25 * kappa
+    phi_end = sum(m * (1.0 + g_end * g_end / 3.0) ** (a - 1.0) for m, a in terms)
+    if stiff:
+        s_star = 0.0 if target <= mu0 else 0.25 if phi_end < target else None
+    else:
+        s_star = 0.0 if target >= mu0 else 0.25 if phi_end >= target else None
+    if s_star is None:
+        s_star = _secant_root_scalar(terms, target, g_end) / kappa
+    edge = 0.5 * (1.0 - math.sqrt(max(0.0, 1.0 - 4.0 * min(s_star, 0.25))))
+    bounds = np.minimum([0.0, edge, 1.0 - edge, 1.0], u_end)
+    half = 0.5 * np.diff(bounds)
+    u = (0.5 * (bounds[:-1] + bounds[1:]))[:, None] + half[:, None] * _GL_X
+    qu = u * (1.0 - u)
+    stress = np.minimum(material.shear_stress(kappa * qu), q * qu)
+    return float(patch.width * patch.length * (half @ (stress @ _GL_W)))
+
+
+def _secant_root_scalar(terms, target, g_end):
+    # phi(g) = target on (0, g_end), phi monotone and crossing the target there.
+    lo, hi = 0.0, g_end
+    rising = sum(m * (1.0 + g_end * g_end / 3.0) ** (a - 1.0) for m, a in terms) > target
+    g = 0.5 * g_end
+    for k in range(200):
+        x1 = 1.0 + g * g / 3.0
+        f = sum(m * x1 ** (a - 1.0) for m, a in terms) - target
+        if (f < 0) == rising:
+            lo = g
+        else:
+            hi = g
+        df = sum(m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0) for m, a in terms)
+        new = g - f / df if df != 0 else -1.0
+        if not lo <= new <= hi or k % 5 == 4:
+            new = 0.5 * (lo + hi)
+        if abs(new - g) <= 1e-15 * g_end or hi - lo <= 1e-15 * g_end:
+            return new
+        g = new
+    return g
 
 
 @functools.lru_cache(maxsize=256)
