@@ -7,9 +7,9 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 from rubberfric_ros.core.hysteresis import (full_contact_friction, hysteresis_friction,
-                                            line_spectrum_friction, self_affine_friction,
-                                            SelfAffineSurface, sinusoid_friction,
-                                            SinusoidSurface)
+                                            line_spectrum_friction, PreparedFriction,
+                                            self_affine_friction, SelfAffineSurface,
+                                            sinusoid_friction, SinusoidSurface)
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 from scipy import integrate
@@ -142,6 +142,25 @@ def test_invalid_inputs(bad):
     args.update(bad)
     with pytest.raises(ValueError):
         hysteresis_friction(PAYNE, THESIS, **args)
+
+
+@pytest.mark.parametrize('surf', [THESIS, SelfAffineSurface(2.25, 1e-3, 0.5e-3, 1e-6, 0.1e-3)])
+def test_prepared_friction_equals_direct(surf):
+    rng = np.random.default_rng(5)
+    n = 5000       # more than one row block of the self-affine sum
+    v = np.exp(rng.uniform(math.log(1e-4), math.log(50.0), n))
+    eps = np.exp(rng.uniform(math.log(1e-3), math.log(0.5), n))
+    shift = np.exp(rng.uniform(-5, 5, n))
+    prepared = PreparedFriction(PAYNE, surf, v, eps, SIGMA0)
+    direct = hysteresis_friction(PAYNE, surf, v, eps, SIGMA0)
+    np.testing.assert_allclose(prepared.mu(1.0), direct, rtol=1e-13)
+    if isinstance(surf, SinusoidSurface):
+        shifted = sinusoid_friction(PAYNE, surf, v, eps, SIGMA0, shift)
+    else:
+        shifted = self_affine_friction(PAYNE, surf, v, eps, SIGMA0, shift)
+    np.testing.assert_allclose(prepared.mu(shift), shifted, rtol=1e-13)
+    index = np.array([3, 4000, 17])
+    np.testing.assert_allclose(prepared.mu(shift[index], index), shifted[index], rtol=1e-13)
 
 
 def test_temperature_needs_wlf():

@@ -19,8 +19,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from rubberfric_ros.core.hysteresis import (hysteresis_friction, SelfAffineSurface,
-                                            SinusoidSurface, Surface)
+from rubberfric_ros.core.hysteresis import (PreparedFriction, SelfAffineSurface, SinusoidSurface,
+                                            Surface)
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
@@ -146,9 +146,10 @@ def flash_temperature(material: PayneFSLS, surface: Surface, velocity: ArrayLike
     wlf.log10_shift(t0)  # rejects a background temperature in the WLF singular range early
     time = heating_time(surface, v, sliding_distance, heating)
 
+    prepared = PreparedFriction(material, surface, v, eps, normal_stress)
+
     def fixed_point_map(idx: np.ndarray, temp_now: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        mu_now = hysteresis_friction(material, surface, v[idx], eps[idx], normal_stress,
-                                     temp_now, wlf)
+        mu_now = prepared.mu(wlf.shift(temp_now), idx)
         return mu_now, t0[idx] + temperature_rise(mu_now, normal_stress, v[idx], time[idx],
                                                   thermal)
 

@@ -39,6 +39,7 @@ __all__ = [
     'self_affine_friction',
     'line_spectrum_friction',
     'full_contact_friction',
+    'PreparedFriction',
 ]
 
 # Composite Gauss-Legendre in u = ln(w / w_min): the integrand is analytic in u with its nearest
@@ -49,6 +50,7 @@ PANEL_WIDTH = 1.0
 NODES_PER_PANEL = 6
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(NODES_PER_PANEL)
 _CHUNK = 16384
+_BLOCK = 2048
 
 
 def _positive(name: str, value: float) -> float:
@@ -227,6 +229,57 @@ def self_affine_friction(material: PayneFSLS, surface: SelfAffineSurface, veloci
         out[sl] = loss @ kernel
     mu = 0.5 * surface.mean_penetration * const * out / normal_stress
     return mu.reshape(shape)
+
+
+class PreparedFriction:
+    """
+    mu_H at fixed speeds and amplitudes, re-evaluated cheaply for new temperature shifts.
+
+    Because a_T multiplies the relaxation time (E3), ``x = (w tau_eff)^alpha`` factors into
+    ``x0 a_T^alpha`` with ``x0`` independent of temperature; this class computes ``x0`` once
+    (per speed, and per quadrature node for C1) so the flash fixed point pays one power per
+    point and iteration instead of two per node. Results equal :func:`hysteresis_friction`.
+    """
+
+    def __init__(self, material: PayneFSLS, surface: Surface, velocity: ArrayLike,
+                 strain_amplitude: ArrayLike, normal_stress: float) -> None:
+        """Prepare speeds [m/s] and amplitudes [-] (broadcast, flattened) at sigma0 [Pa]."""
+        v, eps = _check_inputs(velocity, strain_amplitude, normal_stress)
+        v, eps = (a.ravel() for a in np.broadcast_arrays(v, eps))
+        self.material = material
+        self.size = v.size
+        if isinstance(surface, SinusoidSurface):
+            w = surface.excitation_frequency(v)
+            self._kernel = None
+            lam = surface.wavelength
+            self._scale = (0.5 * math.pi * (surface.mean_penetration / lam)
+                           * (surface.amplitude / lam) ** 2 / normal_stress)
+        elif isinstance(surface, SelfAffineSurface):
+            u, weights = _panel_nodes(surface.log_bandwidth)
+            w = (2.0 * math.pi * v / surface.xi_parallel)[:, None] * np.exp(u)[None, :]
+            eps = eps[:, None]
+            self._kernel = weights * np.exp((2.0 - surface.exponent) * u)
+            const = ((3.0 - surface.fractal_dimension) * 2.0 * math.pi
+                     * surface.xi_perpendicular ** 2 / surface.xi_parallel ** 3)
+            self._scale = 0.5 * surface.mean_penetration * const / normal_stress
+        else:
+            raise ValueError(f'surface must be SinusoidSurface or SelfAffineSurface, '
+                             f'got {surface!r}')
+        self._x0 = (w * material.effective_relaxation_time(w, eps, 1.0)) ** material.alpha
+
+    def mu(self, shift: ArrayLike, index: Optional[np.ndarray] = None) -> np.ndarray:
+        """Return mu_H [-] at shift a_T [-] (scalar or one per point) for points ``index``."""
+        x0 = self._x0 if index is None else self._x0[index]
+        factor = np.broadcast_to(np.asarray(shift, dtype=float) ** self.material.alpha,
+                                 x0.shape[:1])
+        if self._kernel is None:
+            return self._scale * self.material.loss_modulus_at(x0 * factor)
+        out = np.empty(x0.shape[0])
+        # row blocks keep the (rows, nodes) temporaries in cache
+        for start in range(0, x0.shape[0], _BLOCK):
+            sl = slice(start, start + _BLOCK)
+            out[sl] = self.material.loss_modulus_at(x0[sl] * factor[sl, None]) @ self._kernel
+        return self._scale * out
 
 
 def line_spectrum_friction(material: PayneFSLS, omega: ArrayLike, weight: float,

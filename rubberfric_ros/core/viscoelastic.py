@@ -132,7 +132,11 @@ class PayneFSLS:
     def loss_modulus(self, omega: ArrayLike, strain_amplitude: ArrayLike,
                      shift: ArrayLike = 1.0) -> np.ndarray:
         """Return E'' [Pa] at angular frequency [rad/s], amplitude [-], WLF shift a_T [-]."""
-        x = self._x(omega, strain_amplitude, shift)
+        return self.loss_modulus_at(self._x(omega, strain_amplitude, shift))
+
+    def loss_modulus_at(self, x: ArrayLike) -> np.ndarray:
+        """Return E'' [Pa] as a function of ``x = (w tau_eff)^alpha`` [-] (D1)."""
+        x = np.asarray(x, dtype=float)
         cs = math.cos(self.alpha * math.pi / 2.0)
         sn = math.sin(self.alpha * math.pi / 2.0)
         return self.E1 * x * sn / (1.0 + 2.0 * x * cs + x * x)
