@@ -60,7 +60,10 @@ def _shear_strain_scalar(material: LopezPamies, tau: float) -> float:
     hi = tau / material.mu0
     for m, a in terms:
         if a > 1.0:
-            hi = min(hi, (tau * 3.0 ** (a - 1.0) / m) ** (1.0 / (2.0 * a - 1.0)))
+            try:
+                hi = min(hi, (tau * 3.0 ** (a - 1.0) / m) ** (1.0 / (2.0 * a - 1.0)))
+            except OverflowError:   # a tiny mu_r gives no useful bound
+                pass
     if not material.is_stiffening:
         while _tau_f(terms, hi) < tau:
             hi = 2.0 * hi + 1.0

@@ -154,8 +154,11 @@ class LopezPamies:
         hi = target / self.mu0
         for m, a in self._terms():
             if a > 1.0:
-                # tau >= mu_r g (g^2/3)^(a-1): a much tighter bracket for strong stiffening.
-                hi = np.minimum(hi, (target * 3.0 ** (a - 1.0) / m) ** (1.0 / (2.0 * a - 1.0)))
+                # tau >= mu_r g (g^2/3)^(a-1): a much tighter bracket for strong stiffening. A tiny
+                # mu_r overflows to inf, which simply leaves the bracket as it was.
+                with np.errstate(over='ignore'):
+                    bound = (target * 3.0 ** (a - 1.0) / m) ** (1.0 / (2.0 * a - 1.0))
+                hi = np.minimum(hi, bound)
         if not self.is_stiffening:
             # tau(g) <= mu0 g fails for softening laws: grow the bracket until it holds.
             for _ in range(200):
