@@ -1,0 +1,146 @@
+rosbag2_bagfile_information:
+  compression_format: ''
+  compression_mode: ''
+  custom_data:
+    rubberfric.command: rubberfric synth braking_in_turn <OUTDIR>
+    rubberfric.parameters: '{"duration":6.0,"initial_speed":25.0,"material":{"alpha1":1.08,"alpha2":4.4,"mu1":809700.0,"mu2":53.13},"material_preset":"filled_tread_illustrative","phases":[{"end":0.6000000000000001,"name":"straight","start":0.0,"steady":true},{"end":1.5,"name":"turn_in","start":0.6000000000000001,"steady":false},{"end":2.4,"name":"turn","start":1.5,"steady":true},{"end":3.0,"name":"brake_in","start":2.4,"steady":false},{"end":4.8,"name":"brake_turn","start":3.0,"steady":true},{"end":5.699999999999999,"name":"release","start":4.8,"steady":false},{"end":6.0,"name":"turn_2","start":5.699999999999999,"steady":true}],"scenario":"braking_in_turn","seed":0,"sensors":{"steering_noise":0.0001,"steering_rate":100.0,"tread_noise":5e-06,"tread_samples":32,"truth_rate":100.0,"velocity_noise":0.005,"velocity_rate":100.0,"wheel_rate":500.0,"wheel_speed_noise":0.01,"yaw_rate_noise":0.0005},"start_time":1767225600000000000,"tire":{"effective_radius":0.0,"length":0.1,"mu":1.241,"normal_load":1962.0,"radius":0.4064,"tread_thickness":0.008,"width":0.16},"tire_preset":"table1","vehicle":{"front_x":1.2,"rear_x":-1.4,"track":1.6},"wet_mu":null}'
+    rubberfric.scenario: braking_in_turn
+    rubberfric.seed: '0'
+  duration:
+    nanoseconds: 6000000000
+  files:
+  - duration:
+      nanoseconds: 6000000000
+    message_count: 9207
+    path: braking_in_turn.mcap
+    starting_time:
+      nanoseconds_since_epoch: 1767225600000000000
+  message_count: 9207
+  relative_file_paths:
+  - braking_in_turn.mcap
+  ros_distro: rosbags
+  starting_time:
+    nanoseconds_since_epoch: 1767225600000000000
+  storage_identifier: mcap
+  topics_with_message_count:
+  - message_count: 601
+    topic_metadata:
+      name: /vehicle_velocity
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: geometry_msgs/msg/TwistStamped
+      type_description_hash: 
+        RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+  - message_count: 601
+    topic_metadata:
+      name: /steering
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: sensor_msgs/msg/JointState
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+  - message_count: 3001
+    topic_metadata:
+      name: /wheel_speed
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: sensor_msgs/msg/JointState
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+  - message_count: 48
+    topic_metadata:
+      name: /fl/tread_deformation
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/TreadDeformation
+      type_description_hash: 
+        RIHS01_92c817e13c52af0bf7cc778cc47322778e2ffdc4b034f07223bf6eec4e8b6c1f
+  - message_count: 601
+    topic_metadata:
+      name: /fl/ground_truth/contact_wrench
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: geometry_msgs/msg/WrenchStamped
+      type_description_hash: 
+        RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+  - message_count: 601
+    topic_metadata:
+      name: /fl/ground_truth/friction
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/FrictionEstimate
+      type_description_hash: 
+        RIHS01_3834e5891687d770364ce46c378e2e1018255f01943603f3135c763c1c514d8c
+  - message_count: 49
+    topic_metadata:
+      name: /fr/tread_deformation
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/TreadDeformation
+      type_description_hash: 
+        RIHS01_92c817e13c52af0bf7cc778cc47322778e2ffdc4b034f07223bf6eec4e8b6c1f
+  - message_count: 601
+    topic_metadata:
+      name: /fr/ground_truth/contact_wrench
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: geometry_msgs/msg/WrenchStamped
+      type_description_hash: 
+        RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+  - message_count: 601
+    topic_metadata:
+      name: /fr/ground_truth/friction
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/FrictionEstimate
+      type_description_hash: 
+        RIHS01_3834e5891687d770364ce46c378e2e1018255f01943603f3135c763c1c514d8c
+  - message_count: 49
+    topic_metadata:
+      name: /rl/tread_deformation
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/TreadDeformation
+      type_description_hash: 
+        RIHS01_92c817e13c52af0bf7cc778cc47322778e2ffdc4b034f07223bf6eec4e8b6c1f
+  - message_count: 601
+    topic_metadata:
+      name: /rl/ground_truth/contact_wrench
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: geometry_msgs/msg/WrenchStamped
+      type_description_hash: 
+        RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+  - message_count: 601
+    topic_metadata:
+      name: /rl/ground_truth/friction
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/FrictionEstimate
+      type_description_hash: 
+        RIHS01_3834e5891687d770364ce46c378e2e1018255f01943603f3135c763c1c514d8c
+  - message_count: 50
+    topic_metadata:
+      name: /rr/tread_deformation
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/TreadDeformation
+      type_description_hash: 
+        RIHS01_92c817e13c52af0bf7cc778cc47322778e2ffdc4b034f07223bf6eec4e8b6c1f
+  - message_count: 601
+    topic_metadata:
+      name: /rr/ground_truth/contact_wrench
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: geometry_msgs/msg/WrenchStamped
+      type_description_hash: 
+        RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+  - message_count: 601
+    topic_metadata:
+      name: /rr/ground_truth/friction
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: rubberfric_msgs/msg/FrictionEstimate
+      type_description_hash: 
+        RIHS01_3834e5891687d770364ce46c378e2e1018255f01943603f3135c763c1c514d8c
+  version: 9
