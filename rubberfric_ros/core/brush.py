@@ -349,8 +349,9 @@ def longitudinal_force(material: LopezPamies, patch: ContactPatch, slip) -> Brus
                                with_moment=False)
     g_max = adhesion_strain_cap(material, patch)
     # Read-only broadcasts: constant columns need no memory.
-    return BrushResult(force, u, np.broadcast_to(g_max, force.shape),
-                       ratio, np.broadcast_to(0.0, force.shape))
+    force = np.asarray(force)
+    return BrushResult(force, np.asarray(u), np.broadcast_to(g_max, force.shape),
+                       np.asarray(ratio), np.broadcast_to(0.0, force.shape))
 
 
 def lateral_force(material: LopezPamies, patch: ContactPatch, slip_angle) -> BrushResult:
@@ -367,7 +368,8 @@ def lateral_force(material: LopezPamies, patch: ContactPatch, slip_angle) -> Bru
                                     linear_stiffness(material, patch))
     sign = np.sign(alpha)
     g_max = adhesion_strain_cap(material, patch)
-    return BrushResult(sign * force, u, np.full_like(force, g_max), ratio, sign * moment)
+    return BrushResult(np.asarray(sign * force), u, np.full_like(force, g_max), ratio,
+                       np.asarray(sign * moment))
 
 
 def camber_force(material: LopezPamies, patch: ContactPatch, camber) -> BrushResult:
@@ -391,7 +393,8 @@ def camber_force(material: LopezPamies, patch: ContactPatch, camber) -> BrushRes
     with np.errstate(divide='ignore', invalid='ignore'):
         ratio = np.where(lin != 0, force / lin, 1.0)
     g_max = adhesion_strain_cap(material, patch)
-    return BrushResult(force, share, np.full_like(force, g_max), ratio, np.zeros_like(force))
+    return BrushResult(np.asarray(force), np.asarray(share), np.full_like(force, g_max),
+                       np.asarray(ratio), np.zeros_like(force))
 
 
 def _camber_kappa(patch, gamma):
@@ -523,8 +526,9 @@ def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_a
         tau = np.asarray(mu, dtype=float) * patch.mean_pressure
         g_max = np.broadcast_to(material.shear_strain(tau), fx.shape).copy()
     del length, fz
-    return CombinedResult(fx, fy, mz, np.asarray(u, dtype=float), g_max,
-                          np.asarray(ratio, dtype=float) * np.ones_like(fx))
+    return CombinedResult(np.asarray(fx), np.asarray(fy), np.asarray(mz),
+                          np.asarray(u, dtype=float), g_max,
+                          np.asarray(np.asarray(ratio, dtype=float) * np.ones_like(fx)))
 
 
 def stress_profile(material: LopezPamies, patch: ContactPatch, slip, xi) -> np.ndarray:
