@@ -288,6 +288,11 @@ def test_properties_finite_bounded_monotone(mat, patch):
     lat = brush.lateral_force(mat, patch, np.radians(np.linspace(-20, 20, 41)))
     assert np.all(np.isfinite(lat.aligning_moment))
     assert np.all(np.abs(lat.force) <= mu_fz * (1 + 1e-9))
+    assert np.all(np.diff(lat.force) >= -1e-9 * mu_fz)
+    cam = brush.camber_force(mat, patch, np.radians(np.linspace(0, 60, 31)))
+    assert np.all(np.isfinite(cam.force)) and np.all(cam.force <= mu_fz * (1 + 1e-9))
+    assert np.all((cam.adhesion_fraction >= 0) & (cam.adhesion_fraction <= 1))
+    assert np.all(np.diff(cam.force) >= -1e-9 * mu_fz)
 
 
 @settings(max_examples=40, deadline=None)
