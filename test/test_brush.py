@@ -331,3 +331,16 @@ def test_scalar_and_array_paths_agree_with_camber(mat, gamma_deg):
         for name in ('fx', 'fy', 'mz', 'adhesion_fraction', 'g_max', 'linear_ratio'):
             assert float(getattr(one, name)) == pytest.approx(float(getattr(many, name)[0]),
                                                               rel=1e-10, abs=1e-9)
+
+
+@pytest.mark.parametrize('mat', ALL)
+def test_scalar_array_and_table_breakaway_agree(mat):
+    # Float path, small-array Newton path, and (stiffening laws) the large-array table path.
+    slip = np.linspace(0.0, 0.6, 5001)
+    big = brush.breakaway(mat, TABLE1, slip)
+    small = np.concatenate([brush.breakaway(mat, TABLE1, slip[k:k + 100])
+                            for k in range(0, slip.size, 100)])
+    scalar = np.array([float(brush.breakaway(mat, TABLE1, s)) for s in slip[::50]])
+    np.testing.assert_allclose(big, small, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(small[::50], scalar, rtol=0, atol=1e-12)
+    assert np.all(np.diff(small) <= 1e-12)
