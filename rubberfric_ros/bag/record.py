@@ -159,10 +159,12 @@ def run(args) -> int:
                 break
             if args.idle_timeout and count and now - last_message[0] >= args.idle_timeout:
                 break
-        # Take what is already queued in the middleware before closing.
-        for _ in range(100):
+        # Take what is already queued in the middleware before closing: one callback per
+        # spin, until a short wait brings nothing more (at most 10 s).
+        drain_until = time.monotonic() + 10.0
+        while time.monotonic() < drain_until:
             before = count
-            executor.spin_once(timeout_sec=0.0)
+            executor.spin_once(timeout_sec=0.05)
             if count == before:
                 break
         node.destroy_node()

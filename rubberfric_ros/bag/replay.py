@@ -170,7 +170,7 @@ def run(args) -> int:
     plan = load_plan(args.bag, args.topics)
     classes = {topic: message_class(msgtype) for topic, msgtype in plan.topics.items()}
     for topic, _ in args.wait_for:
-        if topic not in plan.topics:
+        if topic not in plan.topics and not (args.clock and topic == '/clock'):
             raise BagError(f'--wait-for {topic}: not a replayed topic of {args.bag}')
 
     import rclpy
@@ -193,13 +193,14 @@ def run(args) -> int:
         if args.clock:
             from rosgraph_msgs.msg import Clock
             clock_pub = node.create_publisher(Clock, '/clock', QoSProfile(depth=10))
+            publishers['/clock'] = clock_pub
         wanted = {t: 1 for t in plan.topics if GROUND_TRUTH_MARK not in t}
         wanted.update(dict(args.wait_for))
         if args.wait_timeout > 0:
             _wait_for_subscribers(node, publishers, wanted, args.wait_timeout, stop)
             _sleep_until(time.monotonic() + args.settle, stop)
         count = _publish(plan, publishers, clock_pub, args.rate, args.loop, stop)
-        if args.qos == 'reliable' and not stop.signum:
+        if not stop.signum:
             # Reliable delivery of the tail: give slow subscribers a moment to acknowledge.
             for publisher in publishers.values():
                 publisher.wait_for_all_acked(Duration(seconds=2.0))

@@ -38,8 +38,11 @@ class BagWriter:
     def __init__(self, path: Path | str, custom_data: Mapping[str, str] | None = None) -> None:
         """Prepare a writer for the folder ``path`` with string ``custom_data`` metadata."""
         self.path = Path(path)
-        self._writer = Writer(self.path, version=ROSBAG2_VERSION,
-                              storage_plugin=StoragePlugin.MCAP)
+        try:
+            self._writer = Writer(self.path, version=ROSBAG2_VERSION,
+                                  storage_plugin=StoragePlugin.MCAP)
+        except WriterError as exc:
+            raise BagError(f'cannot create bag {self.path}: {exc}') from None
         for key, value in (custom_data or {}).items():
             self._writer.set_custom_data(str(key), str(value))
         self._connections: dict[str, Any] = {}

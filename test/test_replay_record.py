@@ -1,0 +1,225 @@
+"""
+The ``replay`` and ``record`` executables as subprocesses (localhost discovery, own domain id).
+
+Bad bags are one stderr line and a non-zero exit; ``record`` closes its bag on SIGINT and
+SIGTERM with every message it received; ``replay`` into ``record`` round-trips the bytes, with
+``/clock`` carrying the bag time.
+"""
+
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+from conftest import REPO_ROOT
+import pytest
+import rclpy
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rubberfric_ros.bag import messages as m
+from rubberfric_ros.bag.reader import bag_info, iter_raw, read_messages
+from rubberfric_ros.bag.writer import write_bag
+from sensor_msgs.msg import JointState
+
+pytestmark = pytest.mark.ros
+
+QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def _command(name: str) -> list:
+    # The checkout's modules (cwd first on sys.path), with the environment conftest set up.
+    return [sys.executable, '-m', f'rubberfric_ros.bag.{name}']
+
+
+def _run(name: str, *args, timeout=60):
+    return subprocess.run(_command(name) + [str(a) for a in args], capture_output=True,
+                          text=True, timeout=timeout, cwd=REPO_ROOT, env=dict(os.environ))
+
+
+def _one_line_error(out, code=1):
+    assert out.returncode == code, (out.returncode, out.stderr)
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and 'Traceback' not in out.stderr, out.stderr
+    return lines[0]
+
+
+def _small_bag(path: Path, count: int = 50) -> Path:
+    topics = {'/wheel_speed': m.JOINT_STATE}
+    start = 1_767_225_600 * 10 ** 9
+    write_bag(path, topics, [
+        ('/wheel_speed', start + k * 2_000_000,
+         m.joint_state(start + k * 2_000_000, ['wheel_fl'], velocity=[float(k)]))
+        for k in range(count)])
+    return path
+
+
+def test_replay_missing_bag(tmp_path):
+    """A missing bag: one line naming it, exit 1."""
+    line = _one_line_error(_run('replay', tmp_path / 'nothing-here'))
+    assert 'does not exist' in line and 'nothing-here' in line
+
+
+def test_replay_folder_without_bag(tmp_path):
+    """An empty folder is not a bag: one line, exit 1."""
+    (tmp_path / 'empty').mkdir()
+    assert 'not a rosbag2 bag' in _one_line_error(_run('replay', tmp_path / 'empty'))
+
+
+def test_replay_bag_without_messages(tmp_path):
+    """A bag with topics but no messages is empty: one line, exit 1."""
+    write_bag(tmp_path / 'bag', {'/wheel_speed': m.JOINT_STATE}, [])
+    assert 'empty' in _one_line_error(_run('replay', tmp_path / 'bag'))
+
+
+@pytest.mark.parametrize('damage', ['truncate', 'garble', 'metadata'])
+def test_replay_corrupt_bag(tmp_path, damage):
+    """A truncated or garbled MCAP, or broken metadata: one line, exit 1, nothing replayed."""
+    bag = _small_bag(tmp_path / 'bag')
+    mcap = bag / 'bag.mcap'
+    if damage == 'truncate':
+        mcap.write_bytes(mcap.read_bytes()[:300])
+    elif damage == 'garble':
+        data = bytearray(mcap.read_bytes())
+        data[100:900] = b'\x00' * 800
+        mcap.write_bytes(bytes(data))
+    else:
+        (bag / 'metadata.yaml').write_text('rosbag2_bagfile_information: [unclosed\n')
+    line = _one_line_error(_run('replay', bag))
+    assert str(bag) in line
+
+
+def test_replay_unknown_topic_and_bad_rate(tmp_path):
+    """--topics with a topic the bag lacks is one line (exit 1); --rate 0 is exit 2."""
+    bag = _small_bag(tmp_path / 'bag')
+    assert '/nope' in _one_line_error(_run('replay', bag, '--topics', '/nope'))
+    assert 'rate' in _one_line_error(_run('replay', bag, '--rate', '0'), code=2)
+
+
+def test_record_needs_a_new_folder(tmp_path):
+    """Recording into an existing bag folder is refused: one line, exit 1."""
+    bag = _small_bag(tmp_path / 'bag')
+    line = _one_line_error(_run('record', bag, '/x', '--type', '/x=sensor_msgs/msg/JointState'))
+    assert 'exists' in line
+
+
+class _Record:
+    """A ``record`` subprocess that has printed ``record: ready``."""
+
+    def __init__(self, out: Path, *args):
+        self.proc = subprocess.Popen(_command('record') + [str(out), *args],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                     cwd=REPO_ROOT, env=dict(os.environ))
+        ready = threading.Event()
+
+        def watch():
+            for line in self.proc.stdout:
+                if line.strip() == 'record: ready':
+                    ready.set()
+        threading.Thread(target=watch, daemon=True).start()
+        if not ready.wait(30):
+            self.proc.kill()
+            raise AssertionError(f'record did not get ready: {self.proc.stderr.read()}')
+
+    def stop(self, signum) -> tuple:
+        """Send ``signum`` and return (exit code, stderr)."""
+        self.proc.send_signal(signum)
+        try:
+            code = self.proc.wait(20)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            raise
+        return code, self.proc.stderr.read()
+
+
+@pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM])
+def test_record_keeps_every_message_on_signal(tmp_path, signum):
+    """Every message delivered before SIGINT / SIGTERM is in the closed bag, in order."""
+    out = tmp_path / 'rec'
+    topic = f'/record_test_{signum}'
+    recorder = _Record(out, topic, '--type', f'{topic}=sensor_msgs/msg/JointState')
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = rclpy.create_node('record_feeder', context=context)
+        publisher = node.create_publisher(JointState, topic, QOS)
+        deadline = time.monotonic() + 20
+        while publisher.get_subscription_count() < 1:
+            assert time.monotonic() < deadline, 'record never subscribed'
+            time.sleep(0.02)
+        count = 300
+        for k in range(count):
+            msg = JointState()
+            msg.header.stamp.sec = k
+            msg.name = ['j']
+            msg.velocity = [float(k)]
+            publisher.publish(msg)
+        assert publisher.wait_for_all_acked(rclpy.duration.Duration(seconds=10))
+        node.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+    code, err = recorder.stop(signum)
+    assert code == 0, err
+    assert 'Traceback' not in err
+    info = bag_info(out)
+    assert info.counts == {topic: count}
+    values = [msg.velocity[0] for _, _, msg in read_messages(out)]
+    assert values == [float(k) for k in range(count)]
+
+
+def test_replay_into_record_round_trips_bytes_and_clock(tmp_path):
+    """Replay -> record: the same CDR bytes in the same order; /clock carries the bag time."""
+    from rubberfric_ros.cli import build_parser
+    from rubberfric_ros.cli.synth import run as synth_run
+    bag = tmp_path / 'cornering'
+    assert synth_run(build_parser().parse_args(
+        ['synth', 'cornering', str(bag), '--duration', '2', '--wheel-rate', '100'])) == 0
+    topics = ['/wheel_speed', '/steering', '/fl/tread_deformation']
+    types = ['--type', '/wheel_speed=sensor_msgs/msg/JointState',
+             '--type', '/steering=sensor_msgs/msg/JointState',
+             '--type', '/fl/tread_deformation=rubberfric_msgs/msg/TreadDeformation',
+             '--type', '/clock=rosgraph_msgs/msg/Clock']
+    out = tmp_path / 'rec'
+    recorder = _Record(out, *topics, '/clock', *types)
+    replay = _run('replay', bag, '--clock', '--rate', '2', '--topics', *topics,
+                  '--wait-for', '/clock=1')
+    assert replay.returncode == 0, replay.stderr
+    assert 'published' in replay.stdout
+    time.sleep(0.5)
+    code, err = recorder.stop(signal.SIGINT)
+    assert code == 0, err
+    for topic in topics:
+        sent = [data for _, _, _, data in iter_raw(bag, [topic])]
+        got = [data for _, _, _, data in iter_raw(out, [topic])]
+        assert got == sent, topic
+    clock = [msg.clock.sec * 10 ** 9 + msg.clock.nanosec
+             for _, _, msg in read_messages(out, ['/clock'])]
+    stamps = sorted({stamp for _, _, stamp, _ in iter_raw(bag, topics)})
+    assert clock == stamps
+
+
+def test_replay_loop_stops_on_sigint(tmp_path):
+    """--loop replays until SIGINT, then exits 130 with one line."""
+    bag = _small_bag(tmp_path / 'bag', count=20)
+    proc = subprocess.Popen(_command('replay') + [str(bag), '--loop', '--wait-timeout', '0'],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            cwd=REPO_ROOT, env=dict(os.environ))
+    time.sleep(2.5)
+    assert proc.poll() is None, proc.stderr.read()
+    proc.send_signal(signal.SIGINT)
+    code = proc.wait(20)
+    err = proc.stderr.read()
+    assert code == 130, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and 'interrupted' in lines[0]
+    count = int(lines[0].split('after ')[1].split()[0])
+    assert count > 20
+
+
+def test_installed_executables_resolve_like_ros2_run():
+    """lib/rubberfric_ros/replay and record exist under the package prefix."""
+    from ament_index_python.packages import get_package_prefix
+    prefix = Path(get_package_prefix('rubberfric_ros'))
+    for name in ('replay', 'record'):
+        assert os.access(prefix / 'lib' / 'rubberfric_ros' / name, os.X_OK), name
