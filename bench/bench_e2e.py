@@ -69,8 +69,12 @@ def run_relay() -> int:
         pub.publish(out)
 
     node.create_subscription(JointState, WHEEL_TOPIC, relay, qos_profile_sensor_data)
+    # The same executor as the estimator's main(), so the comparison isolates the node's work.
+    from rubberfric_ros.node.estimator_node import make_executor
+    executor = make_executor()
+    executor.add_node(node)
     try:
-        rclpy.spin(node)
+        executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
@@ -113,6 +117,12 @@ def run_collector(out: str, stop: str, ready: str) -> int:
     node.destroy_node()
     rclpy.shutdown()
     return 0
+
+
+def cpu_seconds(pid: int) -> float:
+    """Return the user + system CPU time [s] a process has used (Linux /proc)."""
+    fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 def latency_row(name: str, sent: list[int], rows: list, duration: float) -> tuple[str, float]:
@@ -184,6 +194,7 @@ def main() -> int:
         twist = TwistStamped()
         twist.twist.linear.x = 19.0
         twist.twist.angular.z = 0.05
+        cpu_start = {name: cpu_seconds(procs[name].pid) for name in ('estimator', 'relay')}
         start = time.perf_counter()
         for k in range(count):
             target = start + k * period
@@ -200,6 +211,7 @@ def main() -> int:
             sent.append(now)
         duration = time.perf_counter() - start
         time.sleep(1.0)
+        cpu = {name: cpu_seconds(procs[name].pid) - cpu_start[name] for name in cpu_start}
         stop.touch()
         procs['collector'].wait(timeout=60)
         records = json.loads(out.read_text())
@@ -219,12 +231,13 @@ def main() -> int:
           f'({len(sent) / duration:.0f} msg/s sent; target {args.rate:.0f}); '
           'latency = arrival at the collector - input stamp')
     print()
-    print('| node | sent | lost | received [msg/s] | median [ms] | p99 [ms] | max [ms] |')
-    print('|---|---|---|---|---|---|---|')
+    print('| node | sent | lost | received [msg/s] | median [ms] | p99 [ms] | max [ms] '
+          '| CPU per message [us] |')
+    print('|---|---|---|---|---|---|---|---|')
     p99 = {}
     for name in ('estimator', 'relay'):
         line, p99[name] = latency_row(name, sent, records[name], duration)
-        print(line)
+        print(f'{line} {cpu[name] / len(sent) * 1e6:.0f} |')
     statuses = {}
     for _stamp, _arrival, status in records['estimator']:
         statuses[status] = statuses.get(status, 0) + 1

@@ -124,3 +124,82 @@ def mcap_file(bag: Path) -> Path:
     files = sorted(bag.glob('*.mcap'))
     assert len(files) == 1, files
     return files[0]
+
+
+class NodeHarness:
+    """
+    The estimator node in-process, driven by calling its subscription callbacks directly.
+
+    The callbacks are found through the node's public ``subscriptions`` (by topic name) and
+    what it publishes is captured by wrapping ``rclpy.publisher.Publisher.publish`` for the
+    lifetime of the harness, so the tests depend on the node's topics, not on its private
+    attribute names. Publishers of other nodes are not affected.
+    """
+
+    def __init__(self, parameters: Optional[dict] = None, name: str = 'estimator',
+                 forward: bool = False) -> None:
+        """
+        Create a context and an EstimatorNode with ``parameters`` (ROS names).
+
+        ``forward``: also hand each captured message to the middleware (off by default: the
+        in-process tests look only at what the node asked to publish, and serialising tens
+        of thousands of messages for nobody would only cost time).
+        """
+        import rclpy
+        from rclpy.parameter import Parameter
+        from rclpy.publisher import Publisher
+        from rubberfric_ros.node.estimator_node import EstimatorNode
+
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        overrides = [Parameter(k, value=v) for k, v in (parameters or {}).items()]
+        self.node = EstimatorNode(name, context=self.context, parameter_overrides=overrides)
+        self.published: list[tuple[str, object]] = []
+        self._original = Publisher.publish
+        mine = {id(p) for p in self.node.publishers}
+        captured = self.published
+        original = self._original
+
+        def publish(publisher, msg):
+            if id(publisher) not in mine:
+                return original(publisher, msg)
+            captured.append((publisher.topic_name, msg))
+            if forward:
+                original(publisher, msg)
+
+        Publisher.publish = publish
+        self.callbacks = {s.topic_name.rsplit('/', 1)[-1]: s.callback
+                          for s in self.node.subscriptions}
+
+    def send(self, topic: str, msg) -> list[tuple[str, object]]:
+        """Call the callback of ``topic`` (relative name) with ``msg``; return what it sent."""
+        start = len(self.published)
+        self.callbacks[topic](msg)
+        out = self.published[start:]
+        # Keep memory flat over tens of thousands of messages: the tests look at each batch.
+        del self.published[start:]
+        return out
+
+    def diagnostics(self) -> dict[str, str]:
+        """Run the node's diagnostics timer once; return the key/values it published."""
+        start = len(self.published)
+        for timer in self.node.timers:
+            timer.callback()
+        arrays = [m for t, m in self.published[start:] if t == '/diagnostics']
+        del self.published[start:]
+        assert arrays, 'the diagnostics timer published nothing on /diagnostics'
+        (status,) = arrays[-1].status
+        return {kv.key: kv.value for kv in status.values}
+
+    def close(self) -> None:
+        """Restore Publisher.publish, destroy the node and shut the context down."""
+        from rclpy.publisher import Publisher
+        Publisher.publish = self._original
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
+def rejected_counts(values: dict[str, str]) -> dict[str, int]:
+    """Return the ``rejected.<reason>`` counters of a diagnostics key/value map."""
+    return {k[len('rejected.'):]: int(v) for k, v in values.items()
+            if k.startswith('rejected.')}

@@ -86,3 +86,21 @@ def test_low_speed_guard_uses_wheel_centre_speed_and_stays_finite():
 
 def test_sliding_velocity_combines_both_directions():
     assert float(sliding_velocity(10.0, 3.0, 14.0)) == pytest.approx(5.0)
+
+
+def test_scalar_fast_path_equals_the_array_path():
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        vx, vy, r, x, y, d = rng.normal(scale=[10, 1, 0.5, 1.5, 0.8, 0.1])
+        omega = float(rng.normal(30.0, 10.0))
+        scalar = wheel_frame_velocity(float(vx), float(vy), float(r), float(x), float(y),
+                                      float(d))
+        array = wheel_frame_velocity(np.array([vx]), vy, r, x, y, d)
+        assert float(scalar[0]) == pytest.approx(array[0][0], rel=1e-12, abs=1e-12)
+        assert float(scalar[1]) == pytest.approx(array[1][0], rel=1e-12, abs=1e-12)
+        one = slip_state(float(scalar[0]), float(scalar[1]), omega, 0.3, 0.5)
+        many = slip_state(array[0], array[1], omega, 0.3, 0.5)
+        for name in ('slip_ratio', 'slip_angle', 'sliding_velocity', 'wheel_centre_speed'):
+            assert float(getattr(one, name)) == pytest.approx(
+                float(getattr(many, name)[0]), rel=1e-12, abs=1e-12), name
+        assert bool(one.low_speed) == bool(many.low_speed[0])

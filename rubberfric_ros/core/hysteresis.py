@@ -11,7 +11,7 @@ C1: ``mu_H = (1/2) (<z_p>/(sigma0 v)) int_{w_min}^{w_max} w E''(w) S(w) dw`` wit
 
 C2 (project convention): ``mu_H = (pi/2)(<z_p>/lambda)(h/lambda)^2 E''(2 pi v/lambda)/sigma0``.
 It is C1 with the spectrum replaced by one line of weight ``(1/2)(h/lambda)^2`` at
-``w0 = 2 pi v/lambda`` (see :func:`line_spectrum_friction` and docs/models_friction.md).
+``w0 = 2 pi v/lambda`` (see :func:`line_spectrum_friction` and docs/models.md, part 2).
 
 C3: ``mu = q0^2 h^2 E''(q0 v)/(4 (1 - nu^2) sigma0)``, ``q0 = 2 pi/lambda`` (full contact).
 The strain amplitude enters only as the Payne input of E''.

@@ -14,6 +14,7 @@ the synthetic-data generator can compute ground truth for a whole trajectory in 
 from __future__ import annotations
 
 from dataclasses import dataclass
+import math
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -57,6 +58,12 @@ def wheel_frame_velocity(vx: ArrayLike, vy: ArrayLike, yaw_rate: ArrayLike, whee
     ``wheel_x``, ``wheel_y`` [m] the wheel centre in ``base_link``; ``steering`` [rad, + left] the
     road-wheel angle. Rigid body: ``v = v_body + omega_z x r``, then rotated by ``-steering``.
     """
+    if _all_scalars(vx, vy, yaw_rate, wheel_x, wheel_y, steering):
+        # The node calls this once per message: plain floats are ~10x faster than 0-d arrays.
+        u = vx - yaw_rate * wheel_y
+        v = vy + yaw_rate * wheel_x
+        c, s = math.cos(steering), math.sin(steering)
+        return np.float64(c * u + s * v), np.float64(-s * u + c * v)
     vx = np.asarray(vx, dtype=float)
     vy = np.asarray(vy, dtype=float)
     yaw_rate = np.asarray(yaw_rate, dtype=float)
@@ -112,6 +119,9 @@ def slip_state(v_long: ArrayLike, v_lat: ArrayLike, wheel_speed: ArrayLike,
     ``effective_radius`` [m] the rolling radius ``R_e``, ``min_speed`` [m/s] the low-speed guard.
     Values are finite for finite inputs, also where ``low_speed`` is True.
     """
+    if _all_scalars(v_long, v_lat, wheel_speed, effective_radius, min_speed):
+        return _slip_state_scalar(float(v_long), float(v_lat), float(wheel_speed),
+                                  float(effective_radius), float(min_speed))
     v_long = np.asarray(v_long, dtype=float)
     v_lat = np.asarray(v_lat, dtype=float)
     vc = np.asarray(wheel_speed, dtype=float) * np.asarray(effective_radius, dtype=float)
@@ -123,4 +133,29 @@ def slip_state(v_long: ArrayLike, v_lat: ArrayLike, wheel_speed: ArrayLike,
         low_speed=np.asarray(centre_speed < np.asarray(min_speed, dtype=float)),
         wheel_centre_speed=centre_speed,
         circumferential_speed=vc,
+    )
+
+
+def _all_scalars(*values: object) -> bool:
+    return all(type(v) in _SCALAR_TYPES for v in values)
+
+
+_SCALAR_TYPES = (float, int, np.float64)
+
+
+def _slip_state_scalar(v_long: float, v_lat: float, wheel_speed: float,
+                       effective_radius: float, min_speed: float) -> SlipState:
+    """Return :func:`slip_state` for plain floats (same formulas, math instead of numpy)."""
+    vc = wheel_speed * effective_radius
+    denominator = max(abs(v_long), abs(vc))
+    ratio = (vc - v_long) / denominator if denominator > 0.0 else 0.0
+    ratio = min(1.0, max(-1.0, ratio))
+    centre_speed = math.hypot(v_long, v_lat)
+    return SlipState(
+        slip_ratio=np.float64(ratio),
+        slip_angle=np.float64(math.atan2(-v_lat, abs(v_long))),
+        sliding_velocity=np.float64(math.hypot(vc - v_long, v_lat)),
+        low_speed=np.bool_(centre_speed < min_speed),
+        wheel_centre_speed=np.float64(centre_speed),
+        circumferential_speed=np.float64(vc),
     )
