@@ -69,12 +69,9 @@ def run_relay() -> int:
         pub.publish(out)
 
     node.create_subscription(JointState, WHEEL_TOPIC, relay, qos_profile_sensor_data)
-    # The same executor as the estimator's main(), so the comparison isolates the node's work.
-    from rubberfric_ros.node.estimator_node import make_executor
-    executor = make_executor()
-    executor.add_node(node)
+    # rclpy.spin, as the estimator's main(): the comparison isolates the node's own work.
     try:
-        executor.spin()
+        rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

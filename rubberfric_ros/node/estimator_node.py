@@ -23,7 +23,7 @@ from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, Paramete
 import rclpy
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException, \
     ParameterUninitializedException
-from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -38,7 +38,7 @@ from rubberfric_ros.node.conversions import friction_message, read_steering, rea
     read_velocity, read_wheel_speed, Rejection, stamp_seconds, wrench_message
 from sensor_msgs.msg import JointState
 
-__all__ = ['EstimatorNode', 'ConfigError', 'main', 'make_executor', 'OUTPUT_QOS']
+__all__ = ['EstimatorNode', 'ConfigError', 'main', 'OUTPUT_QOS']
 
 OUTPUT_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 _RELIABLE_INPUT_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -276,25 +276,6 @@ class EstimatorNode(Node):
         self._diagnostics_pub.publish(msg)
 
 
-def make_executor() -> Executor:
-    """
-    Return the executor the node spins in.
-
-    rclpy's EventsExecutor (C++ event queue, Jazzy: rclpy.experimental) costs a fraction of the
-    SingleThreadedExecutor's time per message, which matters at 1 kHz on a loaded machine;
-    ``RUBBERFRIC_EXECUTOR=single`` selects the classic one (and is the fallback where the
-    EventsExecutor does not exist).
-    """
-    if os.environ.get('RUBBERFRIC_EXECUTOR', 'events') != 'single':
-        try:
-            from rclpy.experimental import EventsExecutor
-        except ImportError:
-            pass
-        else:
-            return EventsExecutor()
-    return SingleThreadedExecutor()
-
-
 def main(args: Optional[list[str]] = None) -> int:
     """Run the node until SIGINT or SIGTERM; return the process exit code."""
     # From a venv nothing sets the ament prefix; the venv is the prefix of this install.
@@ -307,9 +288,7 @@ def main(args: Optional[list[str]] = None) -> int:
     code = 0
     try:
         node = EstimatorNode()
-        executor = make_executor()
-        executor.add_node(node)
-        executor.spin()
+        rclpy.spin(node)
     except ConfigError as error:
         rclpy.logging.get_logger('estimator').fatal(f'invalid parameters: {error}')
         code = 1
