@@ -98,9 +98,15 @@ def read_tread(msg: TreadDeformation) -> TreadProfile:
                         np.asarray(msg.lateral, dtype=float), float(msg.variance))
 
 
-def wrench_message(stamp: Time, frame_id: str, wrench: Wrench) -> WrenchStamped:
-    """Return a WrenchStamped with forces [N] and moment [N m] in the tire frame."""
-    msg = WrenchStamped()
+def wrench_message(stamp: Time, frame_id: str, wrench: Wrench,
+                   msg: Optional[WrenchStamped] = None) -> WrenchStamped:
+    """
+    Return a WrenchStamped with forces [N] and moment [N m] in the tire frame.
+
+    ``msg`` is filled in place when given: publish() serialises at once, so the node reuses one
+    message per topic instead of constructing one per cycle at 1 kHz.
+    """
+    msg = WrenchStamped() if msg is None else msg
     msg.header.stamp = stamp
     msg.header.frame_id = frame_id
     msg.wrench.force.x = wrench.fx
@@ -110,10 +116,10 @@ def wrench_message(stamp: Time, frame_id: str, wrench: Wrench) -> WrenchStamped:
     return msg
 
 
-def friction_message(stamp: Time, frame_id: str, status: int,
-                     friction: FrictionFields) -> FrictionEstimate:
-    """Return a FrictionEstimate filled from the core's fields."""
-    msg = FrictionEstimate()
+def friction_message(stamp: Time, frame_id: str, status: int, friction: FrictionFields,
+                     msg: Optional[FrictionEstimate] = None) -> FrictionEstimate:
+    """Return a FrictionEstimate filled from the core's fields (in ``msg`` when given)."""
+    msg = FrictionEstimate() if msg is None else msg
     msg.header.stamp = stamp
     msg.header.frame_id = frame_id
     msg.status = int(status)

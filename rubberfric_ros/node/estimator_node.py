@@ -111,6 +111,9 @@ class EstimatorNode(Node):
         self._contact_pub = self.create_publisher(WrenchStamped, 'contact_wrench', OUTPUT_QOS)
         self._tread_pub = self.create_publisher(WrenchStamped, 'tread_wrench', OUTPUT_QOS)
         self._friction_pub = self.create_publisher(FrictionEstimate, 'friction', OUTPUT_QOS)
+        # Reused for every cycle (publish serialises at once): no message construction at 1 kHz.
+        self._contact_msg = WrenchStamped()
+        self._friction_msg = FrictionEstimate()
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       OUTPUT_QOS)
         self._diagnostics_timer = self.create_timer(config.diagnostics_period,
@@ -196,9 +199,10 @@ class EstimatorNode(Node):
                                            self._latest('steering'))
         frame = self._config.tire_frame
         if result.wrench is not None:
-            self._contact_pub.publish(wrench_message(msg.header.stamp, frame, result.wrench))
-        self._friction_pub.publish(
-            friction_message(msg.header.stamp, frame, result.status, result.friction))
+            self._contact_pub.publish(wrench_message(msg.header.stamp, frame, result.wrench,
+                                                     self._contact_msg))
+        self._friction_pub.publish(friction_message(msg.header.stamp, frame, result.status,
+                                                    result.friction, self._friction_msg))
         self.cycles += 1
         self._statuses[result.status] += 1
         self._table_clamped += int(result.table_clamped)
