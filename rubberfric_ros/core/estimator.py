@@ -311,10 +311,6 @@ class TreadResult:
     profile: ProfileResult
 
 
-def _finite(*values: float) -> bool:
-    return all(math.isfinite(v) for v in values)
-
-
 class TireEstimator:
     """
     The estimator of one tire: configure, then call :meth:`cycle` and :meth:`tread`.
@@ -420,9 +416,9 @@ class TireEstimator:
         self._apply_pending()
         c = self._config
         stamp = float(stamp)
-        if not _finite(stamp):
+        if not math.isfinite(stamp):
             return self._refuse(stamp, Status.INVALID_INPUT, 'stamp is not finite', start)
-        if not _finite(wheel_speed):
+        if not math.isfinite(wheel_speed):
             return self._refuse(stamp, Status.INVALID_INPUT,
                                 f'wheel speed is not finite ({wheel_speed!r})', start)
         problem = self._check_input('vehicle_velocity', velocity, stamp)
@@ -432,10 +428,11 @@ class TireEstimator:
             return self._refuse(stamp, problem[0], problem[1], start)
         assert velocity is not None
         angle = steering.angle if self._needs_steering and steering is not None else 0.0
-        if not _finite(velocity.vx, velocity.vy, velocity.yaw_rate):
+        if not (math.isfinite(velocity.vx) and math.isfinite(velocity.vy)
+                and math.isfinite(velocity.yaw_rate)):
             return self._refuse(stamp, Status.INVALID_INPUT, 'vehicle_velocity is not finite',
                                 start)
-        if not _finite(angle):
+        if not math.isfinite(angle):
             return self._refuse(stamp, Status.INVALID_INPUT, 'steering angle is not finite',
                                 start)
         v_long, v_lat = wheel_frame_velocity(velocity.vx, velocity.vy, velocity.yaw_rate,
@@ -462,8 +459,12 @@ class TireEstimator:
         result = combined_slip(self._material, self._patch, slip_ratio, slip_angle,
                                camber=c.camber, mu=mu_slide)
         fx, fy, mz = float(result.fx), float(result.fy), float(result.mz)
-        fields_ = self._fields(adhesion_fraction=float(result.adhesion_fraction),
-                               mu_utilized=math.hypot(fx, fy) / c.normal_load, **common)
+        # Every field known: built directly (this is the 1 kHz path).
+        fields_ = FrictionFields(slip_ratio, slip_angle, c.normal_load,
+                                 float(result.adhesion_fraction),
+                                 math.hypot(fx, fy) / c.normal_load, mu_slide, mu_h, sliding,
+                                 c.strain_amplitude, looked_up.flash_temperature,
+                                 self._mu_tread, self._mu_tread_variance)
         self._last = fields_
         return CycleResult(stamp, Status.OK, Wrench(fx, fy, c.normal_load, mz), fields_, '',
                            clamped, time.perf_counter() - start)
