@@ -164,7 +164,8 @@ def test_known_inputs_give_the_core_result_exactly(harness):
 
 
 def test_braking_gives_negative_fx(harness):
-    h = harness()
+    # Reliable inputs here (the other tests use the default, sensor_data).
+    h = harness(input_qos='reliable')
     h.velocity(1.0, 20.0)
     friction, wrench = h.wheel(1.01, velocities=[18.0 / R])
     assert friction.slip_ratio == pytest.approx(-0.1)
