@@ -27,7 +27,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
 from rubberfric_msgs.msg import FrictionEstimate, TreadDeformation
 from rubberfric_ros.bag.evaluate import match_forces, match_mu, outputs_from_messages, \
-    read_phases, read_tread_stamps
+    read_phases, read_tread_stamps, SUBSTANTIAL_SLIDING
 from rubberfric_ros.bag.reader import bag_info, iter_raw
 from rubberfric_ros.bag.synthbag import read_truth
 from rubberfric_ros.core.synth import Phase, TIRES
@@ -45,9 +45,6 @@ REMAPS = ['--ros-args', '-r', 'wheel_speed:=/wheel_speed', '-r', 'steering:=/ste
           '-r', 'vehicle_velocity:=/vehicle_velocity']
 INPUT_TYPES = {'/wheel_speed': JointState, '/steering': JointState,
                '/vehicle_velocity': TwistStamped}
-# Tread passes whose true adhesion fraction is below this have a sliding zone large enough
-# (>= 5 of 32 samples) for the tread inversion to be held to 0.05 in mu.
-SUBSTANTIAL_SLIDING = 0.85
 FORCE_TOLERANCE = 0.02     # of Fz, RMS, in steady phases
 MU_TOLERANCE = 0.05
 

@@ -133,17 +133,23 @@ class _Record:
         return code, self.proc.stderr.read()
 
 
-@pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM])
-def test_record_keeps_every_message_on_signal(tmp_path, signum):
-    """Every message delivered before SIGINT / SIGTERM is in the closed bag, in order."""
+@pytest.mark.parametrize('signum, typed', [(signal.SIGINT, True), (signal.SIGTERM, False)])
+def test_record_keeps_every_message_on_signal(tmp_path, signum, typed):
+    """
+    Every message delivered before SIGINT / SIGTERM is in the closed bag, in order.
+
+    With ``--type`` the subscription exists at once; without, the type comes from the graph
+    once the publisher appears (and ``record: ready`` waits for it).
+    """
     out = tmp_path / 'rec'
-    topic = f'/record_test_{signum}'
-    recorder = _Record(out, topic, '--type', f'{topic}=sensor_msgs/msg/JointState')
+    topic = f'/record_test_{int(signum)}'
     context = rclpy.Context()
     rclpy.init(context=context)
     try:
         node = rclpy.create_node('record_feeder', context=context)
         publisher = node.create_publisher(JointState, topic, QOS)
+        recorder = _Record(out, topic, *(['--type', f'{topic}=sensor_msgs/msg/JointState']
+                                         if typed else []))
         deadline = time.monotonic() + 20
         while publisher.get_subscription_count() < 1:
             assert time.monotonic() < deadline, 'record never subscribed'

@@ -5,7 +5,7 @@ ROS-free: works on decoded messages from rclpy or rosbags alike (same field name
 moment are compared at the estimator's cycle stamps that coincide with ground-truth stamps
 (ground truth is sampled on wheel-speed stamps, so they match exactly). The tread friction
 estimate ``mu_tread`` of each tread pass is compared with the true mu where the true patch
-slides (adhesion fraction below 1).
+slides (adhesion fraction below :data:`SUBSTANTIAL_SLIDING`).
 """
 
 from dataclasses import dataclass
@@ -15,8 +15,10 @@ import numpy as np
 
 from rubberfric_ros.core.synth import Phase, TIRES
 
-# A pass "slides" for the comparison when the true adhesion fraction is below this.
-SLIDING_BELOW = 1.0 - 1e-9
+# A tread pass counts as sliding for the mu comparison when the true adhesion fraction is below
+# this: a sliding zone of at least 5 of 32 samples, enough for the inversion to see mu. Passes
+# with a smaller sliding zone are not judged.
+SUBSTANTIAL_SLIDING = 0.85
 
 
 @dataclass
@@ -164,7 +166,7 @@ def phase_errors(truth: dict, outputs: dict, tread_stamps: dict, phases, start_t
     Return a :class:`PhaseError` per tire and phase (and an 'all' row per tire).
 
     mu: RMS of ``mu_tread - true mu`` over the tread passes of the phase where the true patch
-    slides and the estimator reported a value.
+    slides substantially (:data:`SUBSTANTIAL_SLIDING`) and the estimator reported a value.
     """
     rows = []
     for tire in TIRES:
@@ -177,7 +179,8 @@ def phase_errors(truth: dict, outputs: dict, tread_stamps: dict, phases, start_t
         for name, start, end, steady in spans:
             sel = (t_force >= start) & (t_force < end)
             err = forces.estimated[sel] - forces.true[sel]
-            msel = (t_mu >= start) & (t_mu < end) & (mus.adhesion_fraction < SLIDING_BELOW) \
+            msel = (t_mu >= start) & (t_mu < end) \
+                & (mus.adhesion_fraction < SUBSTANTIAL_SLIDING) \
                 & np.isfinite(mus.estimated)
             rows.append(PhaseError(tire, name, steady, int(sel.sum()), _rms(err[:, 0]),
                                    _rms(err[:, 1]), _rms(err[:, 2]), int(msel.sum()),

@@ -99,7 +99,7 @@ def run(args) -> int:
             raise BagError(f'--type {topic}: unknown message type {msgtype}')
 
     import rclpy
-    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.experimental import EventsExecutor
     from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
     from rclpy.signals import SignalHandlerOptions
     from rubberfric_ros.bag.replay import message_class
@@ -113,8 +113,9 @@ def run(args) -> int:
     try:
         rclpy.init(args=args.ros_args, signal_handler_options=SignalHandlerOptions.NO)
         node = rclpy.create_node('record')
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
+        # The events executor costs far less per message than SingleThreadedExecutor, which
+        # matters when a dozen topics arrive at 500 Hz each.
+        executor = EventsExecutor()
         if args.qos == 'reliable':
             qos = QoSProfile(depth=args.depth, reliability=ReliabilityPolicy.RELIABLE)
         else:
@@ -140,14 +141,20 @@ def run(args) -> int:
         for topic in topics:
             if topic in types:
                 subscribe(topic, types[topic])
+        # The events executor registers a node's entities when the node is added: add it
+        # again whenever a subscription was created later.
+        executor.add_node(node)
         started = time.monotonic()
         ready = False
         while not stop.signum:
             if len(subscriptions) < len(topics):
                 graph = dict(node.get_topic_names_and_types())
-                for topic in topics:
-                    if topic not in subscriptions and graph.get(topic):
-                        subscribe(topic, graph[topic][0])
+                late = [t for t in topics if t not in subscriptions and graph.get(t)]
+                for topic in late:
+                    subscribe(topic, graph[topic][0])
+                if late:
+                    executor.remove_node(node)
+                    executor.add_node(node)
             if not ready and len(subscriptions) == len(topics) and (
                     not args.wait_publishers
                     or all(s.get_publisher_count() > 0 for s in subscriptions.values())):

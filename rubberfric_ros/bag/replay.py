@@ -90,6 +90,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument('--settle', type=_non_negative, default=0.3, metavar='S',
                         help='pause after the subscribers matched, for discovery to finish on '
                              'their side [s] (default 0.3)')
+    parser.add_argument('--same-stamp-gap', type=_non_negative, default=0.0, metavar='S',
+                        help='wall-time gap between messages of equal bag time on different '
+                             'topics [s] (default 0), so that a subscriber handles them in bag '
+                             'order, e.g. a velocity before the wheel speed of its stamp')
     parser.add_argument('--quiet', action='store_true', help='no summary line at the end')
     return parser
 
@@ -199,7 +203,8 @@ def run(args) -> int:
         if args.wait_timeout > 0:
             _wait_for_subscribers(node, publishers, wanted, args.wait_timeout, stop)
             _sleep_until(time.monotonic() + args.settle, stop)
-        count = _publish(plan, publishers, clock_pub, args.rate, args.loop, stop)
+        count = _publish(plan, publishers, clock_pub, args.rate, args.loop, stop,
+                         args.same_stamp_gap)
         if not stop.signum:
             # Reliable delivery of the tail: give slow subscribers a moment to acknowledge.
             for publisher in publishers.values():
@@ -220,7 +225,8 @@ def run(args) -> int:
     return 0
 
 
-def _publish(plan: Plan, publishers, clock_pub, rate: float, loop: bool, stop: _Stop) -> int:
+def _publish(plan: Plan, publishers, clock_pub, rate: float, loop: bool, stop: _Stop,
+             gap: float = 0.0) -> int:
     count = 0
     clock_msg = None
     if clock_pub is not None:
@@ -230,8 +236,13 @@ def _publish(plan: Plan, publishers, clock_pub, rate: float, loop: bool, stop: _
     while not stop.signum:
         start = time.monotonic()
         last_clock = None
+        previous = (None, None)
         for topic, stamp, data in plan.messages:
             _sleep_until(start + (stamp - first) * 1e-9 / rate, stop)
+            if gap and stamp == previous[1] and topic != previous[0]:
+                # The schedule stays absolute: the gap delays this message only.
+                _sleep_until(time.monotonic() + gap, stop)
+            previous = (topic, stamp)
             if stop.signum:
                 break
             if clock_msg is not None and stamp != last_clock:
