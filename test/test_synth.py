@@ -237,3 +237,13 @@ def test_core_synth_imports_no_ros():
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
                          timeout=60)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_truth_falls_on_wheel_speed_stamps_for_any_rate():
+    """With rates that do not divide, truth stamps are still wheel-speed (cycle) stamps."""
+    sensors = synth.SensorSpec(wheel_rate=333.0, velocity_rate=70.0, truth_rate=90.0)
+    data = synth.generate('cornering', MATERIAL, TIRE, seed=1, duration=2.0, sensors=sensors)
+    for tire in synth.TIRES:
+        stamps = data.truth[tire].stamps
+        assert np.all(np.isin(stamps, data.wheel_speed.stamps))
+        assert 80.0 < stamps.size / 2.0 < 120.0

@@ -134,8 +134,9 @@ class SensorSpec:
     """
     Sensor rates [Hz] and noise standard deviations (SI units).
 
-    Ground truth is sampled at ``truth_rate`` on stamps that coincide with velocity samples when
-    the rates allow, so an estimator cycle at a truth stamp sees fresh inputs.
+    Ground truth is sampled on every k-th wheel-speed stamp, ``k = round(wheel_rate /
+    truth_rate)``, so each truth stamp is the stamp of an estimator cycle; with the default rates
+    these are also velocity stamps, so that cycle sees a fresh velocity sample.
     """
 
     wheel_rate: float = 500.0
@@ -580,7 +581,7 @@ def generate(name: str, material: LopezPamies, tire: TireSpec = TireSpec(), seed
         tread[tire_name] = TreadStream(start_time + offsets, lon, lat, tire.length, x_start,
                                        increment, sensors.tread_noise ** 2)
 
-    truth_t = _stamps(duration, sensors.truth_rate)
+    truth_t = wheel_t[::max(1, int(round(sensors.wheel_rate / sensors.truth_rate)))]
     true_state = state(truth_t)
     truth = {}
     for index, tire_name in enumerate(TIRES):
