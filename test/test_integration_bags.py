@@ -290,6 +290,27 @@ def test_low_excitation_where_the_patch_does_not_slide(runs, name):
         assert np.all(np.isnan(mus.estimated[rolling])), tire
 
 
+@pytest.mark.parametrize('name', BAGS)
+def test_tread_wrench_matches_ground_truth(runs, name):
+    """Forces integrated from the tread profiles are within 2 % of Fz RMS of the truth."""
+    run = runs(name)
+    for tire in TIRES:
+        out = run['outputs'][tire]
+        truth = run['truth'][tire]
+        assert np.array_equal(out.tread_wrench_stamps, run['tread'][tire]), tire
+        # Truth at the pass stamps: forces are smooth between the 100 Hz samples, except where
+        # the wet stretch starts or ends (mu steps), which is left out.
+        t = (out.tread_wrench_stamps - truth.stamps[0]).astype(float)
+        t_true = (truth.stamps - truth.stamps[0]).astype(float)
+        index = np.clip(np.searchsorted(truth.stamps, out.tread_wrench_stamps), 1,
+                        truth.stamps.size - 1)
+        smooth = truth.mu[index] == truth.mu[index - 1]
+        fz = run['params'][tire]['normal_load']
+        for est, true in ((out.tread_fx, truth.fx), (out.tread_fy, truth.fy)):
+            err = est[smooth] - np.interp(t[smooth], t_true, true)
+            assert np.sqrt(np.mean(err ** 2)) < FORCE_TOLERANCE * fz, tire
+
+
 def _serialized(received):
     return [(topic, serialize_message(msg)) for topic, msg in received]
 

@@ -33,6 +33,9 @@ class TireOutputs:
     status: np.ndarray
     mu_tread: np.ndarray
     tread_wrench_stamps: np.ndarray
+    tread_fx: np.ndarray
+    tread_fy: np.ndarray
+    tread_mz: np.ndarray
 
 
 def _stamp(header) -> int:
@@ -55,7 +58,8 @@ def outputs_from_messages(items) -> dict:
         elif name == 'friction':
             friction[tire].append((_stamp(msg.header), int(msg.status), msg.mu_tread))
         elif name == 'tread_wrench':
-            tread[tire].append(_stamp(msg.header))
+            w = msg.wrench
+            tread[tire].append((_stamp(msg.header), w.force.x, w.force.y, w.torque.z))
     out = {}
     for tire in TIRES:
         w = wrench[tire]
@@ -68,7 +72,10 @@ def outputs_from_messages(items) -> dict:
             friction_stamps=np.array([r[0] for r in f], dtype=np.int64),
             status=np.array([r[1] for r in f], dtype=np.int64),
             mu_tread=np.array([r[2] for r in f], dtype=float),
-            tread_wrench_stamps=np.array(tread[tire], dtype=np.int64))
+            tread_wrench_stamps=np.array([r[0] for r in tread[tire]], dtype=np.int64),
+            tread_fx=np.array([r[1] for r in tread[tire]], dtype=float),
+            tread_fy=np.array([r[2] for r in tread[tire]], dtype=float),
+            tread_mz=np.array([r[3] for r in tread[tire]], dtype=float))
     return out
 
 
