@@ -1,0 +1,72 @@
+"""
+``make demo`` end to end: the table, the summary, the figure, no child left behind.
+
+Runs ``python -m rubberfric_ros.demo`` exactly as the Makefile does (about 25 s): four estimator
+processes from the installed package, the recorder and the replay, localhost discovery only.
+"""
+
+import os
+import subprocess
+import sys
+
+from conftest import REPO_ROOT
+import pytest
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+
+def _children_of(pid: int) -> list:
+    out = subprocess.run(['ps', '-o', 'pid=', '--ppid', str(pid)], capture_output=True,
+                         text=True)
+    return [int(p) for p in out.stdout.split()]
+
+
+def test_demo_prints_the_table_and_writes_the_figure(tmp_path):
+    """The demo exits 0, answers every cycle, prints Table 1 and the RMS table, writes a PNG."""
+    out = subprocess.run([sys.executable, '-m', 'rubberfric_ros.demo', '--out', str(tmp_path)],
+                         capture_output=True, text=True, timeout=120, cwd=REPO_ROOT,
+                         env=dict(os.environ))
+    assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+    text = out.stdout
+    assert 'thesis Table 1' in text
+    assert 'tire phase' in text and 'brake_turn' in text
+    answered = next(line for line in text.splitlines() if line.startswith('cycles answered'))
+    for tire in ('fl', 'fr', 'rl', 'rr'):
+        assert f'{tire} 3001/3001' in answered
+    figure = tmp_path / 'demo_braking_in_turn.png'
+    assert figure.stat().st_size > 50_000
+    assert figure.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+    assert (tmp_path / 'outputs_braking_in_turn' / 'metadata.yaml').is_file()
+
+
+def test_demo_unknown_bag_is_one_line(tmp_path):
+    """A bag name that is not bundled is one stderr line and exit 1, before anything starts."""
+    out = subprocess.run([sys.executable, '-m', 'rubberfric_ros.demo', '--out', str(tmp_path),
+                          '--bag', 'no_such_bag'], capture_output=True, text=True, timeout=60,
+                         cwd=REPO_ROOT, env=dict(os.environ))
+    assert out.returncode == 1
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and 'no_such_bag' in lines[0] and 'braking' in lines[0]
+
+
+def test_demo_interrupted_stops_every_child(tmp_path):
+    """SIGINT while the estimators run: exit 130, one line, and no child process remains."""
+    import signal
+    import time
+    proc = subprocess.Popen([sys.executable, '-m', 'rubberfric_ros.demo', '--out',
+                             str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, cwd=REPO_ROOT, env=dict(os.environ))
+    deadline = time.monotonic() + 60
+    children = []
+    while time.monotonic() < deadline and len(children) < 5:
+        time.sleep(0.2)
+        children = _children_of(proc.pid)
+    assert len(children) >= 5, 'the demo did not start its estimators and recorder'
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert 'interrupted' in err and 'Traceback' not in err
+    for pid in children:
+        assert not os.path.exists(f'/proc/{pid}') or \
+            open(f'/proc/{pid}/stat').read().split()[2] == 'Z', pid
