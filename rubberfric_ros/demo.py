@@ -296,6 +296,10 @@ def evaluate(bag: Path, recorded: Path, out: Path) -> int:
     worst_mu = max((r.mu for r in mu_rows), default=math.nan)
     print(f'steady phases: worst force RMS {worst:.1f} N = {100 * worst / fz:.2f} % of Fz; '
           f'mu_tread RMS where the patch slides: at most {worst_mu:.4f} per tire')
+    if params.get('wet_mu') is not None:
+        print(f'note: on the wet stretch (true mu {params["wet_mu"]:g}) the brush model keeps its '
+              f'mu parameter ({params["tire"]["mu"]:g}), so its forces there are a dry road\'s; '
+              f'the tread estimate mu_tread sees the water.')
     figure = out / f'demo_{bag.name}.png'
     plot(figure, bag.name, truth, outputs, tread, phases, start, rows)
     print(f'figure: {figure}')
