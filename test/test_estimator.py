@@ -206,6 +206,15 @@ def test_non_finite_or_flagged_input_is_invalid(wheel, velocity, steer):
     assert est.cycle(0.01, omega(20.0), forward(), SteeringSample(0.0, 0.0)).status == Status.OK
 
 
+def test_overflowing_speeds_are_invalid_not_infinite(estimator):
+    huge = VelocitySample(0.0, 1.7e308, 1e308, 0.0)
+    result = estimator.cycle(0.01, 0.0, huge)
+    assert result.status == Status.INVALID_INPUT and 'overflow' in result.reason
+    # Large but representable speeds still compute, with finite fields.
+    fast = estimator.cycle(0.01, 0.0, VelocitySample(0.0, 1e6, 0.0, 0.0))
+    assert fast.status == Status.OK and math.isfinite(fast.friction.sliding_velocity)
+
+
 def test_invalid_helper_for_unreadable_messages(estimator):
     result = estimator.invalid(2.0, 'wheel_joint missing')
     assert result.status == Status.INVALID_INPUT and result.reason == 'wheel_joint missing'

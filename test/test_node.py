@@ -210,6 +210,7 @@ def test_low_speed(harness):
     ('wheel_unknown_joint', 'wheel_speed: joint missing'),
     ('wheel_empty', 'wheel_speed: empty'),
     ('wheel_mismatch', 'wheel_speed: velocity length mismatch'),
+    ('wheel_duplicate', 'wheel_speed: duplicate joint'),
     ('velocity_nan', 'vehicle_velocity: not finite'),
     ('velocity_inf', 'vehicle_velocity: not finite'),
     ('steering_unknown_joint', 'steering: joint missing'),
@@ -230,7 +231,8 @@ def test_invalid_inputs_are_reported_counted_and_survived(harness, case, key):
     h.steering(1.0, names, positions)
     wheel = {'wheel_nan': (['wheel'], [math.nan]), 'wheel_inf': (['wheel'], [math.inf]),
              'wheel_unknown_joint': (['wheel_fl'], [60.0]), 'wheel_empty': ([], []),
-             'wheel_mismatch': (['wheel', 'wheel_fr'], [60.0])}.get(case, (['wheel'], [60.0]))
+             'wheel_mismatch': (['wheel', 'wheel_fr'], [60.0]),
+             'wheel_duplicate': (['wheel', 'wheel'], [60.0, 61.0])}.get(case, (['wheel'], [60.0]))
     friction, wrench = h.wheel(1.01, *wheel)
     assert friction.status == FrictionEstimate.STATUS_INVALID_INPUT and wrench is None
     diag = {kv.key: kv.value for kv in h.node.diagnostics().values}
@@ -329,3 +331,16 @@ def test_tread_deformation_gives_tread_wrench_and_mu(harness):
     assert h.friction[-1].status == FrictionEstimate.STATUS_INVALID_INPUT
     diag = {kv.key: kv.value for kv in h.node.diagnostics().values}
     assert diag['rejected.tread_deformation: invalid profile'] == '1'
+
+
+def test_backward_jump_drops_the_old_timeline(harness):
+    h = harness()
+    h.velocity(20.0, 20.0)
+    assert h.wheel(20.0)[0].status == FrictionEstimate.STATUS_OK
+    assert h.wheel(25.0)[0].status == FrictionEstimate.STATUS_STALE_INPUT
+    # The bag loops: 20.0 would look fresh for 20.01 if the old sample were kept.
+    assert h.wheel(20.01)[0].status == FrictionEstimate.STATUS_STALE_INPUT
+    h.velocity(20.02, 20.0)
+    assert h.wheel(20.02)[0].status == FrictionEstimate.STATUS_OK
+    values = {kv.key: kv.value for kv in h.node.diagnostics().values}
+    assert values['sync.time_jumps'] == '1'

@@ -37,17 +37,30 @@ def test_future_sample_within_tolerance_only():
     assert sync.get('velocity', 2.0, 0.1) is None
 
 
-def test_backward_jump_clears_every_input():
-    sync = LatestSampleSync(jump_back=1.0)
-    sync.put('velocity', 100.0, 1)
-    sync.put('steering', 100.0, 2)
-    sync.observe(3.0)
+def test_backward_jump_drops_the_old_timeline():
+    sync = LatestSampleSync()
+    sync.put('velocity', 20.0, 'old')
+    sync.put('steering', 20.0, 'old')
+    assert sync.observe(20.0) == 0.0
+    assert sync.observe(25.0) == 0.0
+    # The bag loops: the cycle stamp falls back to 20.01; the old 20.0 sample would look fresh.
+    assert sync.observe(20.01) == pytest.approx(4.99)
     assert sync.resets == 1
     assert sync.latest('velocity') is None and sync.latest('steering') is None
-    # Small reordering (within jump_back) keeps the samples.
-    sync.put('velocity', 3.5, 3)
-    sync.observe(3.2)
-    assert sync.latest('velocity') is not None and sync.resets == 1
+
+
+def test_samples_of_the_new_timeline_survive_the_jump():
+    sync = LatestSampleSync(future_tolerance=0.01)
+    sync.put('velocity', 20.1, 'old')
+    sync.observe(20.119)
+    # Arrived after the last old cycle, stamped on the new timeline: kept.
+    sync.put('velocity', 20.02, 'new')
+    # Arrived after the last old cycle but far ahead of the new one: dropped.
+    sync.put('steering', 20.5, 'old-ish')
+    assert sync.observe(20.02) == pytest.approx(0.099)
+    assert sync.latest('velocity').value == 'new'
+    assert sync.latest('steering') is None
+    assert sync.observe(20.03) == 0.0 and sync.resets == 1
 
 
 def test_non_finite_stamp_rejected():
@@ -56,3 +69,4 @@ def test_non_finite_stamp_rejected():
         sync.put('velocity', math.nan, 0)
     with pytest.raises(ValueError, match='future_tolerance'):
         LatestSampleSync(future_tolerance=-1.0)
+    assert sync.observe(math.inf) == 0.0

@@ -151,6 +151,13 @@ def test_invalid_profiles_have_reasons(kwargs, words):
     assert result.fx is None and words in result.reason
 
 
+def test_overflowing_deformation_is_invalid():
+    profile = TreadProfile(L, 0.0, L, np.array([0.0, 1e308]), np.zeros(0), 0.0)
+    result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    assert result.status == TreadStatus.INVALID_INPUT and 'overflow' in result.reason
+    assert result.fx is None
+
+
 def test_one_axis_profile_is_accepted():
     profile, _ = brush_profile(FILLED, 0.05, 0.0)
     one_axis = TreadProfile(L, 0.0, profile.x_increment, profile.longitudinal, np.zeros(0), 0.0)

@@ -4,8 +4,8 @@ The per-cycle tire estimator as a plain class: what the ROS node runs, usable wi
 One :meth:`TireEstimator.cycle` per wheel-speed sample (design.md, Cycle):
 
 1. checks: finite wheel speed; latest velocity (and steering, unless ``steering_joint`` is
-   empty) present, no older than ``max_input_age`` and not from the future beyond
-   ``FUTURE_TOLERANCE`` -> else STALE_INPUT; non-finite or flagged input -> INVALID_INPUT;
+   empty) present and within ``max_input_age`` of the wheel-speed stamp, older or newer
+   -> else STALE_INPUT; non-finite or flagged input -> INVALID_INPUT;
 2. kinematics (A1): wheel-frame velocity, slip ratio, slip angle, sliding speed; below
    ``min_speed`` -> LOW_SPEED (no wrench);
 3. hysteresis friction mu_H and flash temperature from the precomputed FrictionTable at the
@@ -38,12 +38,9 @@ from rubberfric_ros.core.viscoelastic import PayneFSLS
 from rubberfric_ros.core.wlf import WLF
 
 __all__ = ['Status', 'EstimatorConfig', 'VelocitySample', 'SteeringSample', 'Wrench',
-           'FrictionFields', 'CycleResult', 'TreadResult', 'TireEstimator', 'FUTURE_TOLERANCE',
+           'FrictionFields', 'CycleResult', 'TreadResult', 'TireEstimator',
            'TreadProfile']
 
-# A velocity or steering stamp may lie this far after the wheel-speed stamp [s] (sensor clocks
-# jitter against each other; a sample further ahead belongs to a later cycle).
-FUTURE_TOLERANCE = 0.005
 # Keep the slip angle inside the brush model's open domain (-pi/2, pi/2) when v_long = 0.
 _MAX_SLIP_ANGLE = 0.5 * math.pi - 1e-9
 
@@ -398,7 +395,8 @@ class TireEstimator:
         age = stamp - sample.stamp
         if age > self._config.max_input_age:
             return Status.STALE_INPUT, f'{name} is {age:.3f} s old'
-        if age < -FUTURE_TOLERANCE:
+        # Symmetric window: a sample further ahead than max_input_age belongs to a later cycle.
+        if age < -self._config.max_input_age:
             return Status.STALE_INPUT, f'{name} is {-age:.3f} s ahead of the wheel speed'
         if sample.reason:
             return Status.INVALID_INPUT, sample.reason
@@ -441,6 +439,10 @@ class TireEstimator:
         slip_ratio = float(slip.slip_ratio)
         slip_angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, float(slip.slip_angle)))
         sliding = float(slip.sliding_velocity)
+        if not (math.isfinite(sliding) and math.isfinite(float(slip.wheel_centre_speed))):
+            # Finite inputs near the float limit (1e308 m/s) overflow: nothing finite to report.
+            return self._refuse(stamp, Status.INVALID_INPUT,
+                                'speeds too large: the slip kinematics overflow', start)
         looked_up = self._table.lookup(sliding, c.strain_amplitude, c.temperature)
         mu_h = looked_up.mu_hysteresis
         mu_slide = c.mu if c.sliding_friction == 'constant' else c.mu_adhesion + mu_h

@@ -4,6 +4,12 @@ Latest-sample synchroniser: the newest sample of each input with its stamp, aged
 The estimator cycle is driven by one input (wheel speed); the others (velocity, steering) are
 used as their latest sample if it is no older than ``max_age`` relative to the cycle stamp.
 Stamps are message stamps [s], not arrival times, so a replayed bag gives the same result.
+
+Backward jumps: the driving input's stamps only move forward, so a cycle stamp earlier than
+the previous one means the clock jumped back (a bag looped, a simulator reset). Then every
+sample of the old timeline is dropped: all samples stored before the previous cycle, and any
+sample lying ahead of the new cycle stamp. Samples that arrived between the last cycle of the
+old timeline and the first of the new one, stamped consistently with the new one, are kept.
 """
 
 from __future__ import annotations
@@ -19,10 +25,11 @@ T = TypeVar('T')
 
 @dataclass(frozen=True)
 class Sample(Generic[T]):
-    """One stored sample: its ``stamp`` [s] and ``value``."""
+    """One stored sample: its ``stamp`` [s], ``value`` and arrival order ``seq``."""
 
     stamp: float
     value: T
+    seq: int = 0
 
 
 class LatestSampleSync:
@@ -30,43 +37,49 @@ class LatestSampleSync:
     Keep the latest sample per named input; return it only while fresh.
 
     ``future_tolerance`` [s] is how far a sample may lie ahead of the cycle stamp and still be
-    used (clock jitter between sensors). ``jump_back`` [s]: a stamp older than the newest stamp
-    seen by more than this is taken as the clock jumping backwards (a bag restarted, a simulator
-    reset) and clears every input, so no sample from the old timeline is used on the new one.
+    used by :meth:`get` (clock jitter between sensors); it also bounds which samples survive a
+    backward jump. :attr:`resets` counts the backward jumps seen by :meth:`observe`.
     """
 
-    def __init__(self, future_tolerance: float = 0.01, jump_back: float = 1.0) -> None:
-        """Create an empty synchroniser (tolerances in seconds, both >= 0)."""
+    def __init__(self, future_tolerance: float = 0.01) -> None:
+        """Create an empty synchroniser (tolerance in seconds, >= 0)."""
         if not (math.isfinite(future_tolerance) and future_tolerance >= 0.0):
             raise ValueError(
                 f'future_tolerance must be finite and >= 0 s, got {future_tolerance!r}')
-        if not (math.isfinite(jump_back) and jump_back >= 0.0):
-            raise ValueError(f'jump_back must be finite and >= 0 s, got {jump_back!r}')
         self.future_tolerance = float(future_tolerance)
-        self.jump_back = float(jump_back)
         self._samples: dict[str, Sample[Any]] = {}
-        self._newest = -math.inf
+        self._seq = 0
+        self._cycle_stamp = -math.inf
+        self._cycle_seq = 0
         self.resets = 0
-
-    def _observe(self, stamp: float) -> None:
-        if stamp < self._newest - self.jump_back:
-            self.reset()
-            self.resets += 1
-        self._newest = max(self._newest, stamp)
 
     def put(self, name: str, stamp: float, value: Any) -> None:
         """Store ``value`` as the latest sample of ``name`` at ``stamp`` [s]."""
         stamp = float(stamp)
         if not math.isfinite(stamp):
             raise ValueError(f'stamp of {name!r} must be finite, got {stamp!r}')
-        self._observe(stamp)
-        self._samples[name] = Sample(stamp, value)
+        self._seq += 1
+        self._samples[name] = Sample(stamp, value, self._seq)
 
-    def observe(self, stamp: float) -> None:
-        """Note a cycle stamp [s] (detects a backward jump of the driving input)."""
+    def observe(self, stamp: float) -> float:
+        """
+        Note a cycle stamp [s]; return how far it jumped back [s] (0.0 when it did not).
+
+        On a backward jump the samples of the old timeline are dropped (see the module
+        docstring) and :attr:`resets` grows by one.
+        """
         stamp = float(stamp)
-        if math.isfinite(stamp):
-            self._observe(stamp)
+        if not math.isfinite(stamp):
+            return 0.0
+        jump = self._cycle_stamp - stamp
+        if jump > 0.0:
+            limit = stamp + self.future_tolerance
+            self._samples = {name: s for name, s in self._samples.items()
+                             if s.seq > self._cycle_seq and s.stamp <= limit}
+            self.resets += 1
+        self._cycle_stamp = stamp
+        self._cycle_seq = self._seq
+        return jump if jump > 0.0 else 0.0
 
     def latest(self, name: str) -> Optional[Sample[Any]]:
         """Return the latest sample of ``name`` regardless of age, or None."""
@@ -94,6 +107,7 @@ class LatestSampleSync:
         return sample
 
     def reset(self) -> None:
-        """Forget every sample and the newest stamp seen."""
+        """Forget every sample and the last cycle stamp."""
         self._samples.clear()
-        self._newest = -math.inf
+        self._cycle_stamp = -math.inf
+        self._cycle_seq = self._seq

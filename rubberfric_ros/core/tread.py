@@ -159,6 +159,11 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     fx = width * _trapezoid(tau_x, dx)
     fy = width * _trapezoid(tau_y, dx)
     mz = width * _trapezoid((0.5 * length - xi) * tau_y, dx)
+    if not (math.isfinite(fx) and math.isfinite(fy) and math.isfinite(mz)):
+        # Finite samples so large that the stresses overflow (the float limit, not a tread).
+        return ProfileResult(TreadStatus.INVALID_INPUT, None, None, None, math.nan, math.nan,
+                             math.nan, 0, float(length),
+                             'deformation too large: the shear stresses overflow')
     p_m = 1.5 * normal_load / (width * length)
     u = xi / length
     pressure = 4.0 * p_m * u * (1.0 - u)
@@ -166,6 +171,8 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     g = np.hypot(gx, gy)
     mu, var, start, count, why = _sliding_fit(material, xi, gx, gy, g, tau, pressure,
                                               profile.variance / tread_thickness ** 2)
+    if count and not (math.isfinite(mu) and math.isfinite(var)):
+        mu, var, start, count, why = math.nan, math.nan, math.nan, 0, 'sliding fit not finite'
     status = TreadStatus.OK if count else TreadStatus.LOW_EXCITATION
     return ProfileResult(status, fx, fy, mz, mu, var, start, count, float(length), why)
 
@@ -212,9 +219,12 @@ def _sliding_fit(material: ShearMaterial, xi: np.ndarray, gx: np.ndarray, gy: np
     floor = 1e-10 * float(sgg[n]) / sigma_g2 + 1e-300
     if adhesion_only - best <= SIGNIFICANCE * noise + floor:
         return math.nan, math.nan, math.nan, 0, 'no sliding part in the profile'
+    if not float(spp[k]) > 0.0:
+        # Pressures that underflow (an absurd contact length): nothing to divide by.
+        return math.nan, math.nan, math.nan, 0, 'no pressure to compare the stress with'
     mu = float(stp[k] / spp[k])
     if known_noise:
-        var = float(1.0 / spp[k])
+        var = 1.0 / float(spp[k])
     else:
         m = int(counts[k])
         # Residual variance of the sliding fit, one parameter (mu) used.

@@ -58,6 +58,10 @@ def joint_value(msg: JointState, joint: str, field: str,
         return math.nan, Rejection(
             f'{topic}: joint missing',
             f'joint {joint!r} is not in {topic} names {names[:8]!r}')
+    if names.count(joint) > 1:
+        return math.nan, Rejection(
+            f'{topic}: duplicate joint',
+            f'joint {joint!r} appears {names.count(joint)} times in {topic} names')
     value = float(values[names.index(joint)])
     if not math.isfinite(value):
         return value, Rejection(f'{topic}: not finite',

@@ -9,6 +9,7 @@ reports diagnostics; the physics is in the core. Topics, QoS and the cycle: ``do
 from __future__ import annotations
 
 from collections import Counter, deque
+from dataclasses import replace
 import math
 import os
 import sys
@@ -21,6 +22,7 @@ import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, \
     SetParametersResult
 import rclpy
+from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException, \
     ParameterUninitializedException
 from rclpy.executors import ExternalShutdownException
@@ -31,7 +33,7 @@ from rclpy.qos import qos_profile_sensor_data, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from rubberfric_msgs.msg import FrictionEstimate, TreadDeformation
 
-from rubberfric_ros.core.estimator import EstimatorConfig, Status, TireEstimator
+from rubberfric_ros.core.estimator import EstimatorConfig, Status, TireEstimator, TreadProfile
 from rubberfric_ros.core.params import PARAMETERS, PARAMETERS_BY_NAME, ParamSpec
 from rubberfric_ros.core.sync import LatestSampleSync
 from rubberfric_ros.node.conversions import friction_message, read_steering, read_tread, \
@@ -91,7 +93,8 @@ class EstimatorNode(Node):
             raise ConfigError(reason)
         self._estimator = TireEstimator(config)
         self._config = config
-        self._sync = LatestSampleSync(future_tolerance=1.0)
+        # Samples ahead of a new timeline by more than max_input_age are dropped on a jump.
+        self._sync = LatestSampleSync(future_tolerance=config.max_input_age)
         self._rejected: Counter = Counter()
         self._statuses: Counter = Counter()
         self._tread_statuses: Counter = Counter()
@@ -116,13 +119,18 @@ class EstimatorNode(Node):
         self._friction_msg = FrictionEstimate()
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       OUTPUT_QOS)
-        self._diagnostics_timer = self.create_timer(config.diagnostics_period,
-                                                    self.publish_diagnostics)
+        self._diagnostics_timer = self._make_diagnostics_timer(config.diagnostics_period)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.get_logger().info(
             f'estimator ready: wheel_joint={config.wheel_joint!r}, '
             f'steering_joint={config.steering_joint!r}, tire_frame={config.tire_frame!r}, '
             f'input_qos={config.input_qos}, sliding_friction={config.sliding_friction}')
+
+    def _make_diagnostics_timer(self, period: float):
+        # Steady clock: with use_sim_time a /clock that jumps back (a looped bag) would stall a
+        # ROS-time timer until simulated time caught up again.
+        return self.create_timer(period, self.publish_diagnostics,
+                                 clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # Parameters -----------------------------------------------------------------------------
 
@@ -151,8 +159,8 @@ class EstimatorNode(Node):
         if config.diagnostics_period != self._config.diagnostics_period:
             self._diagnostics_timer.cancel()
             self.destroy_timer(self._diagnostics_timer)
-            self._diagnostics_timer = self.create_timer(config.diagnostics_period,
-                                                        self.publish_diagnostics)
+            self._diagnostics_timer = self._make_diagnostics_timer(config.diagnostics_period)
+        self._sync.future_tolerance = config.max_input_age
         self._config = config
         return SetParametersResult(successful=True)
 
@@ -189,14 +197,26 @@ class EstimatorNode(Node):
     def _on_wheel_speed(self, msg: JointState) -> None:
         start = time.perf_counter()
         stamp = stamp_seconds(msg.header.stamp)
-        self._sync.observe(stamp)
+        jump = self._sync.observe(stamp)
+        if jump > 0.0:
+            # Once per jump (the stamps then move forward again), not once per message.
+            self.get_logger().warning(
+                f'wheel_speed stamp jumped backwards by {jump:.3f} s (bag loop or clock '
+                f'reset): samples of the old timeline dropped')
         wheel_speed, rejection = read_wheel_speed(msg, self._config.wheel_joint)
         if rejection is not None:
             self._reject(rejection)
             result = self._estimator.invalid(stamp, rejection.text)
         else:
-            result = self._estimator.cycle(stamp, wheel_speed, self._latest('vehicle_velocity'),
-                                           self._latest('steering'))
+            try:
+                result = self._estimator.cycle(stamp, wheel_speed,
+                                               self._latest('vehicle_velocity'),
+                                               self._latest('steering'))
+            except (ArithmeticError, ValueError) as error:
+                # A message the checks let through but the models cannot digest: report it
+                # like any invalid input instead of letting the callback kill the node.
+                self._reject(Rejection('wheel_speed: model error', f'model error: {error}'))
+                result = self._estimator.invalid(stamp, f'model error: {error}')
         frame = self._config.tire_frame
         if result.wrench is not None:
             self._contact_pub.publish(wrench_message(msg.header.stamp, frame, result.wrench,
@@ -211,7 +231,14 @@ class EstimatorNode(Node):
         self._cycle_times.append(time.perf_counter() - start)
 
     def _on_tread(self, msg: TreadDeformation) -> None:
-        result = self._estimator.tread(stamp_seconds(msg.header.stamp), read_tread(msg))
+        stamp = stamp_seconds(msg.header.stamp)
+        try:
+            result = self._estimator.tread(stamp, read_tread(msg))
+        except (ArithmeticError, ValueError) as error:
+            # As for wheel speed: a bad profile must not kill the node.
+            profile = TreadProfile(0.0, 0.0, 0.0, np.zeros(0))
+            result = self._estimator.tread(stamp, profile)
+            result = replace(result, reason=f'model error: {error}')
         if result.status == Status.INVALID_INPUT:
             self._reject(Rejection('tread_deformation: invalid profile',
                                    f'tread_deformation: {result.reason}'))
