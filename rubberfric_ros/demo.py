@@ -37,6 +37,14 @@ class _Interrupted(Exception):
     """SIGINT or SIGTERM arrived."""
 
 
+class _Parser(argparse.ArgumentParser):
+    """Argument errors as one line and exit code 2."""
+
+    def error(self, message):
+        sys.stderr.write(f'{PROG}: error: {message}\n')
+        raise SystemExit(2)
+
+
 def bags_dir() -> Path:
     """Return the folder of the bundled bags (the checkout's ``bags/``)."""
     return Path(__file__).resolve().parent.parent / 'bags'
@@ -310,7 +318,8 @@ def evaluate(bag: Path, recorded: Path, out: Path) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the demo's command-line parser."""
-    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.strip().splitlines()[0])
+    parser = _Parser(
+        prog=PROG, description="Four live estimators against a bundled bag's ground truth.")
     parser.add_argument('--out', default='out', help='output folder (default out)')
     parser.add_argument('--bag', default=DEFAULT_BAG,
                         help=f'bundled bag name or bag folder (default {DEFAULT_BAG})')
@@ -318,7 +327,7 @@ def build_parser() -> argparse.ArgumentParser:
     # estimator that falls 10 messages behind its reliable input queue loses data.
     parser.add_argument('--rate', type=float, default=0.5, help='replay speed (default 0.5)')
     parser.add_argument('--domain-id', type=int,
-                        help='ROS_DOMAIN_ID of the demo (default: 60 + pid % 40)')
+                        help='ROS_DOMAIN_ID of the demo (default: 60 + pid %% 40)')
     return parser
 
 

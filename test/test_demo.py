@@ -70,3 +70,13 @@ def test_demo_interrupted_stops_every_child(tmp_path):
     for pid in children:
         assert not os.path.exists(f'/proc/{pid}') or \
             open(f'/proc/{pid}/stat').read().split()[2] == 'Z', pid
+
+
+def test_demo_help_and_bad_option():
+    """--help exits 0; a bad option value is one stderr line and exit 2."""
+    ok = subprocess.run([sys.executable, '-m', 'rubberfric_ros.demo', '--help'],
+                        capture_output=True, text=True, timeout=60, cwd=REPO_ROOT)
+    assert ok.returncode == 0 and '--bag' in ok.stdout, ok.stderr
+    bad = subprocess.run([sys.executable, '-m', 'rubberfric_ros.demo', '--rate', 'x'],
+                         capture_output=True, text=True, timeout=60, cwd=REPO_ROOT)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr

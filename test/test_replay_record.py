@@ -229,3 +229,11 @@ def test_installed_executables_resolve_like_ros2_run():
     prefix = Path(get_package_prefix('rubberfric_ros'))
     for name in ('replay', 'record'):
         assert os.access(prefix / 'lib' / 'rubberfric_ros' / name, os.X_OK), name
+
+
+@pytest.mark.parametrize('name', ['replay', 'record'])
+def test_help_works(name):
+    """--help prints the usage and exits 0."""
+    out = _run(name, '--help')
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith(f'usage: {name}')

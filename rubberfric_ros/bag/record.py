@@ -52,7 +52,8 @@ def _non_negative(text: str) -> float:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the command-line parser of ``record``."""
-    parser = _Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = _Parser(prog=PROG, description='Record live topics into a rosbag2 MCAP bag; '
+                     'SIGINT / SIGTERM close it with everything received.')
     parser.add_argument('outdir', help='bag folder to create (must not exist)')
     parser.add_argument('topics', nargs='+', metavar='TOPIC', help='topics to record')
     parser.add_argument('--type', dest='types', type=_type_spec, action='append', default=[],

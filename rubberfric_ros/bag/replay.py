@@ -67,7 +67,8 @@ def _wait_spec(text: str) -> tuple[str, int]:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the command-line parser of ``replay``."""
-    parser = _Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = _Parser(prog=PROG, description='Publish a bag on live topics with its original '
+                     'timing (raw CDR bytes), optionally with /clock.')
     parser.add_argument('bag', help='rosbag2 folder (or a single .mcap file)')
     parser.add_argument('--rate', type=_positive, default=1.0,
                         help='playback speed factor (default 1.0: original timing)')

@@ -46,7 +46,8 @@ def add_parser(subparsers) -> None:
     """Register ``synth`` with the ``rubberfric`` parser."""
     parser = subparsers.add_parser(
         'synth', help='a synthetic sensor bag with ground truth',
-        description=__doc__.strip().splitlines()[0])
+        description='Write a synthetic smart-tire sensor bag (rosbag2 MCAP) with ground truth '
+                    'and params.yaml for the four estimators.')
     parser.add_argument('scenario', choices=sorted(SCENARIO_HELP),
                         help='; '.join(f'{k}: {v}' for k, v in SCENARIO_HELP.items()))
     parser.add_argument('outdir', help='bag folder to create')
