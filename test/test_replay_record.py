@@ -237,3 +237,14 @@ def test_help_works(name):
     out = _run(name, '--help')
     assert out.returncode == 0, out.stderr
     assert out.stdout.startswith(f'usage: {name}')
+
+
+@pytest.mark.parametrize('name', ['replay', 'record'])
+def test_bad_ros_args_are_one_line(tmp_path, name):
+    """Malformed --ros-args give one stderr line and exit 2, not a traceback."""
+    bag = _small_bag(tmp_path / 'bag')
+    target = bag if name == 'replay' else tmp_path / 'out'
+    extra = [] if name == 'replay' else ['/a']
+    line = _one_line_error(_run(name, target, *extra, '--ros-args', '--bogus'), code=2)
+    assert 'ros-args' in line
+    assert not (tmp_path / 'out').exists()

@@ -261,7 +261,12 @@ def main(argv=None) -> int:
     """Console entry point ``replay``."""
     from rclpy.utilities import remove_ros_args
     full = list(sys.argv if argv is None else [PROG] + list(argv))
-    args = build_parser().parse_args(remove_ros_args(full)[1:])
+    try:
+        stripped = remove_ros_args(full)
+    except Exception as exc:  # rclpy's argument errors share no public base class
+        sys.stderr.write(f'{PROG}: error: bad --ros-args: {str(exc).splitlines()[0]}\n')
+        return 2
+    args = build_parser().parse_args(stripped[1:])
     args.ros_args = full
     try:
         return run(args)
