@@ -21,16 +21,15 @@ import subprocess
 import threading
 import time
 
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import TwistStamped
 import pytest
-
+import rclpy
+import rclpy.executors
+from rclpy.parameter import Parameter
 from robust_helpers import child_env, console_script, NodeHarness, wheel_bag
-
-rclpy = pytest.importorskip('rclpy', reason='rclpy is installed by make setup')
-from builtin_interfaces.msg import Time  # noqa: E402 (after the importorskip of rclpy)
-from geometry_msgs.msg import TwistStamped  # noqa: E402
-from rclpy.parameter import Parameter  # noqa: E402
-from rubberfric_msgs.msg import FrictionEstimate  # noqa: E402
-from sensor_msgs.msg import JointState  # noqa: E402
+from rubberfric_msgs.msg import FrictionEstimate
+from sensor_msgs.msg import JointState
 
 pytestmark = pytest.mark.ros
 

@@ -21,10 +21,7 @@ import shutil
 import sqlite3
 
 import pytest
-
-from robust_helpers import (assert_one_clear_line, mcap_file, run_script,
-                            wheel_bag)
-
+from robust_helpers import assert_one_clear_line, mcap_file, run_script, wheel_bag
 from rubberfric_ros.bag import BagError, replay
 
 # Fuzz sizes. Each corrupted bag costs about 10 ms to load, so 300 + 200 stay near 5 s.

@@ -24,11 +24,11 @@ import threading
 import time
 
 import pytest
-
+import rclpy
+import rclpy.executors
+import rclpy.qos
 from robust_helpers import child_env, console_script, NS, T0_NS, wheel_bag
-
-rclpy = pytest.importorskip('rclpy', reason='rclpy is installed by make setup')
-from sensor_msgs.msg import JointState  # noqa: E402 (after the importorskip of rclpy)
+from sensor_msgs.msg import JointState
 
 pytestmark = pytest.mark.ros
 
