@@ -5,9 +5,11 @@ import math
 import numpy as np
 import pytest
 
+from rubberfric_ros.core.brush import combined_slip, ContactPatch
+from rubberfric_ros.core.gim import slip_components
 from rubberfric_ros.core.hyperelastic import LopezPamies
-from rubberfric_ros.core.tread import analyse_profile, TreadProfile, TreadStatus, \
-    validate_profile
+from rubberfric_ros.core.tread import analyse_profile, FALSE_ALARM_RATE, TreadProfile, \
+    TreadStatus, validate_profile
 
 FZ, W, L, L0, MU = 1962.0, 0.16, 0.10, 0.008, 1.241
 LINEAR = LopezPamies.linear(0.81e6)
@@ -163,3 +165,87 @@ def test_one_axis_profile_is_accepted():
     one_axis = TreadProfile(L, 0.0, profile.x_increment, profile.longitudinal, np.zeros(0), 0.0)
     result = analyse_profile(FILLED, one_axis, L0, W, FZ, L)
     assert result.status == TreadStatus.OK and result.fy == 0.0
+
+
+# The bags' tread element: 32 samples at the cell centres, 5e-6 m noise per sample.
+BAG_SAMPLES, BAG_NOISE = 32, 5e-6
+
+
+def bag_profile(rng, slip_ratio=0.0, slip_angle=0.0, mu=MU, axes=2, known_noise=True):
+    """
+    Return a noisy profile as rubberfric_ros/core/synth.py makes it, and the adhesion fraction.
+
+    Adhesion ``S xi`` ahead of the brush model's breakaway, the inverse shear law of ``mu p``
+    behind it, along the slip direction; ``axes`` = 1 drops the lateral channel.
+    """
+    dx = L / BAG_SAMPLES
+    xi = 0.5 * dx + dx * np.arange(BAG_SAMPLES)
+    s_s, s_a = (float(v) for v in slip_components(slip_ratio, slip_angle))
+    u_b = float(combined_slip(FILLED, ContactPatch(FZ, mu, W, L, L0), slip_ratio, slip_angle,
+                              mu=mu).adhesion_fraction)
+    magnitude = math.hypot(s_s, s_a)
+    cos_t, sin_t = (s_s / magnitude, s_a / magnitude) if magnitude > 0 else (0.0, 0.0)
+    u = xi / L
+    sliding = u > u_b
+    g_slide = np.zeros(xi.size)
+    if sliding.any():
+        g_slide[sliding] = FILLED.shear_strain(mu * 6.0 * FZ / (W * L) * u * (1.0 - u))[sliding]
+    lon = np.where(sliding, g_slide * L0 * cos_t, s_s * xi) + rng.normal(0.0, BAG_NOISE, xi.size)
+    lat = np.where(sliding, g_slide * L0 * sin_t, s_a * xi) + rng.normal(0.0, BAG_NOISE, xi.size)
+    variance = BAG_NOISE ** 2 if known_noise else 0.0
+    return TreadProfile(L, 0.5 * dx, dx, lon, lat if axes == 2 else np.zeros(0), variance), u_b
+
+
+@pytest.mark.parametrize('axes', [1, 2])
+@pytest.mark.parametrize('known_noise', [True, False])
+def test_pure_noise_profiles_are_low_excitation_at_the_nominal_rate(axes, known_noise):
+    # No slip at all: the profile is noise only. The test's nominal false-alarm rate is a
+    # Bonferroni bound, so the measured rate must not exceed it (beyond binomial scatter).
+    rng = np.random.default_rng(20261214 + axes)
+    runs = 4000
+    false_alarms = 0
+    for _ in range(runs):
+        profile, u_b = bag_profile(rng, axes=axes, known_noise=known_noise)
+        assert u_b == 1.0
+        result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+        if result.status != TreadStatus.LOW_EXCITATION:
+            false_alarms += 1
+        else:
+            assert math.isnan(result.mu) and math.isnan(result.mu_variance)
+    # At most 3 x the nominal rate (P < 1e-4 for a Binomial(4000, 1e-3)); at least 95 % hold.
+    assert false_alarms <= 3.0 * FALSE_ALARM_RATE * runs, false_alarms
+    assert false_alarms <= 0.05 * runs
+
+
+@pytest.mark.parametrize('slip_ratio, slip_angle', [(0.001, 0.0), (0.0, 0.001), (-0.001, 0.001)])
+def test_nearly_free_rolling_is_low_excitation(slip_ratio, slip_angle):
+    # The brush model slides behind u_b ~ 0.99 here: at most one of the 32 samples is in it.
+    rng = np.random.default_rng(7)
+    statuses = []
+    for _ in range(500):
+        profile, u_b = bag_profile(rng, slip_ratio, slip_angle)
+        assert u_b > 1.0 - 1.5 / BAG_SAMPLES
+        statuses.append(analyse_profile(FILLED, profile, L0, W, FZ, L).status)
+    low = np.mean(np.asarray(statuses) == TreadStatus.LOW_EXCITATION)
+    assert low >= 1.0 - 3.0 * FALSE_ALARM_RATE
+
+
+# A one-axis sensor is for pure longitudinal slip; a two-axis one for any slip.
+SLIDING_CASES = [(axes, slip_ratio, 0.0) for axes in (1, 2) for slip_ratio in (0.03, -0.05, 0.2)]
+SLIDING_CASES += [(2, 0.0, 0.04), (2, -0.03, 0.03), (2, 0.02, -0.05)]
+
+
+@pytest.mark.parametrize('mu', [0.4, MU])
+@pytest.mark.parametrize('axes, slip_ratio, slip_angle', SLIDING_CASES)
+def test_sliding_brush_profiles_give_mu_within_005(axes, slip_ratio, slip_angle, mu):
+    rng = np.random.default_rng(11)
+    for _ in range(50):
+        profile, u_b = bag_profile(rng, slip_ratio, slip_angle, mu=mu, axes=axes)
+        assert u_b < 0.85
+        result = analyse_profile(FILLED, profile, L0, W, FZ, L)
+        assert result.status == TreadStatus.OK, result.reason
+        assert abs(result.mu - mu) < 0.05
+        # The breakaway is found within a sample of the brush model's. When all of the patch
+        # slides it is not observable: near the leading edge mu p ~ xi is an adhesion line too.
+        if u_b > 0.0:
+            assert result.breakaway == pytest.approx(u_b * L, abs=1.5 * profile.x_increment)
