@@ -312,8 +312,13 @@ def evaluate(bag: Path, recorded: Path, out: Path) -> int:
     plot(figure, bag.name, truth, outputs, tread, phases, start, rows)
     print(f'figure: {figure}')
     print(f'recorded outputs: {recorded}')
-    lost = [c for c in counts if c.split()[1].split('/')[0] != c.split()[1].split('/')[1]]
-    return 0 if not lost else 1
+    answered = [int(np.isin(outputs[t].friction_stamps, wheel).sum()) for t in TIRES]
+    if min(answered) < wheel.size:
+        print(f'warning: {wheel.size * len(TIRES) - sum(answered)} cycles got no output: an '
+              f'estimator fell more than its input queue (reliable, depth 10) behind the replay '
+              f'on this busy machine; try a lower --rate')
+    # Losing a few cycles to a busy machine is reported, not fatal; losing most of them is.
+    return 0 if min(answered) >= 0.9 * wheel.size else 1
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -271,13 +271,6 @@ def test_tread_friction_within_005_where_the_patch_slides(runs, name):
 
 
 @pytest.mark.parametrize('name', BAGS)
-@pytest.mark.xfail(strict=True, reason=(
-    'core/tread.py finds a "sliding part" in a pure-noise two-axis profile: its sliding fit is '
-    'on |tau|, and the magnitude of two-component noise (Rayleigh) varies by 0.43 sigma^2 '
-    'about its mean against the 2 sigma^2 the adhesion fit sees on the two components, so '
-    'chi^2 drops by more than SIGNIFICANCE = 25 for a 32-sample profile with no slip at all: '
-    'analyse_profile returns OK with mu ~ 0.004 for 99 % of such profiles (LOW_EXCITATION '
-    'for 95 % of one-axis ones)'))
 def test_low_excitation_where_the_patch_does_not_slide(runs, name):
     """Passes with no sliding at all (free rolling) are LOW_EXCITATION, mu_tread NaN."""
     run = runs(name)
