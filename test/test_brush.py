@@ -6,6 +6,7 @@ conventions and property tests.
 """
 
 import math
+import time
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -344,3 +345,38 @@ def test_scalar_array_and_table_breakaway_agree(mat):
     np.testing.assert_allclose(big, small, rtol=0, atol=1e-10)
     np.testing.assert_allclose(small[::50], scalar, rtol=0, atol=1e-12)
     assert np.all(np.diff(small) <= 1e-12)
+
+
+@pytest.mark.parametrize('mat', ALL)
+def test_scalar_camber_path_matches_the_array_path_on_a_grid(mat):
+    # The node's per-cycle path (floats, one numpy call for all quadrature nodes) against the
+    # array path's rule, over slips from free rolling to full sliding and cambers of both signs.
+    slips = [(0.0, 0.0), (0.004, 0.0), (0.0, -0.01), (0.03, 0.02), (-0.08, 0.05), (0.5, -0.3)]
+    cambers = np.radians([-40.0, -5.0, -0.5, -1e-6, 1e-6, 0.3, 2.0, 12.0, 40.0])
+    for mu in (0.3, 0.9, 1.241):
+        s, alpha, gamma = (np.array(v) for v in zip(*[(s, a, g) for s, a in slips
+                                                      for g in cambers]))
+        many = brush.combined_slip(mat, TABLE3, s, alpha, camber=gamma, mu=mu)
+        for i in range(s.size):
+            one = brush.combined_slip(mat, TABLE3, float(s[i]), float(alpha[i]),
+                                      camber=float(gamma[i]), mu=mu)
+            assert float(one.fy) == pytest.approx(float(many.fy[i]), rel=1e-9, abs=1e-9)
+            assert float(one.fx) == pytest.approx(float(many.fx[i]), rel=1e-9, abs=1e-9)
+
+
+@pytest.mark.parametrize('mat', [FILLED, MIXED])
+def test_scalar_combined_slip_with_camber_costs_a_few_no_camber_calls(mat):
+    # Measured alternately in one run, so the ratio does not depend on the machine: ~4 with
+    # the float path, ~50 when a scalar call took the array path (~0.9 ms against ~15 us).
+    rng = np.random.default_rng(3)
+    calls = [(float(s), float(a), float(g)) for s, a, g in zip(
+        rng.uniform(-0.3, 0.3, 300), rng.uniform(-0.15, 0.15, 300), rng.uniform(-0.05, 0.05, 300))]
+    plain, cambered = [], []
+    for s, a, g in calls:
+        start = time.perf_counter()
+        brush.combined_slip(mat, TABLE1, s, a)
+        middle = time.perf_counter()
+        brush.combined_slip(mat, TABLE1, s, a, camber=g)
+        plain.append(middle - start)
+        cambered.append(time.perf_counter() - middle)
+    assert np.median(cambered) < 12.0 * np.median(plain)

@@ -36,6 +36,8 @@ _SCAN_GRID = np.unique(np.concatenate([[0.0], np.geomspace(1e-13, 1.0, 140),
                                        np.linspace(0.0, 1.0, 65)]))
 # Gauss-Legendre rule for the camber stress (smooth on each segment between crossings).
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
+# Laws neither stiffening nor softening (tau(g)/g not monotone): uniform panels of that rule.
+_CAMBER_PANELS = 32
 _TOL = 1e-15
 _TINY_SLIP = 1e-100
 # Large arrays of slip with one friction value use an interpolated breakaway table.
@@ -412,8 +414,7 @@ def _camber_integral(material, patch, kappa, q, u_end):
         edges, adhere_mid = _camber_crossings(material, kappa, q)
         bounds = [np.zeros_like(kappa), edges, 1.0 - edges, np.ones_like(kappa)]
     else:
-        panels = 32
-        bounds = [np.full_like(kappa, k / panels) for k in range(panels + 1)]
+        bounds = [np.full_like(kappa, k / _CAMBER_PANELS) for k in range(_CAMBER_PANELS + 1)]
         adhere_mid = None
     total = np.zeros_like(kappa)
     for a, b in zip(bounds[:-1], bounds[1:]):
@@ -595,13 +596,21 @@ def _combined_scalar(material, patch, s, alpha, mu, camber):
 
 
 def _camber_integral_scalar(material, patch, kappa, q, u_end):
-    """Return _camber_integral's force [N] for floats (crossing by float Newton)."""
-    alphas = [a for _, a in material._terms()]
-    if not (all(a >= 1.0 for a in alphas) or all(a <= 1.0 for a in alphas)) or kappa <= 0:
-        force, _ = _camber_integral(material, patch, kappa, q, u_end)
-        return float(force)
-    stiff = material.is_stiffening
+    """
+    Return _camber_integral's force [N] for floats, with the same quadrature rule.
+
+    The crossing of a monotone law comes from a float Newton; every Gauss-Legendre node of
+    every segment (or of the 32 panels of a mixed law) is evaluated in one numpy call, and the
+    adhering share, which the scalar combined slip does not need, is not computed.
+    """
+    if not kappa > 0.0:
+        return 0.0      # no camber strain: tau(0) = 0 everywhere
     terms = material._terms()
+    alphas = [a for _, a in terms]
+    stiff = all(a >= 1.0 for a in alphas)
+    if not (stiff or all(a <= 1.0 for a in alphas)):
+        bounds = [min(k / _CAMBER_PANELS, u_end) for k in range(_CAMBER_PANELS + 1)]
+        return _gauss_legendre_scalar(material, patch, kappa, q, bounds)
     mu0 = material.mu0
     target = q / kappa
     g_end = 0.25 * kappa
@@ -613,9 +622,15 @@ def _camber_integral_scalar(material, patch, kappa, q, u_end):
     if s_star is None:
         s_star = _secant_root_scalar(terms, target, g_end) / kappa
     edge = 0.5 * (1.0 - math.sqrt(max(0.0, 1.0 - 4.0 * min(s_star, 0.25))))
-    bounds = np.minimum([0.0, edge, 1.0 - edge, 1.0], u_end)
-    half = 0.5 * np.diff(bounds)
-    u = (0.5 * (bounds[:-1] + bounds[1:]))[:, None] + half[:, None] * _GL_X
+    bounds = [min(b, u_end) for b in (0.0, edge, 1.0 - edge, 1.0)]
+    return _gauss_legendre_scalar(material, patch, kappa, q, bounds)
+
+
+def _gauss_legendre_scalar(material, patch, kappa, q, bounds):
+    """Return w l sum over [bounds[i], bounds[i+1]] of GL(min(tau(kappa s), q s)) [N]."""
+    b = np.asarray(bounds, dtype=float)
+    half = 0.5 * (b[1:] - b[:-1])
+    u = (0.5 * (b[:-1] + b[1:]))[:, None] + half[:, None] * _GL_X
     qu = u * (1.0 - u)
     stress = np.minimum(material.shear_stress(kappa * qu), q * qu)
     return float(patch.width * patch.length * (half @ (stress @ _GL_W)))
