@@ -67,11 +67,15 @@ def main() -> int:
     rng = np.random.default_rng(0)
     inputs = list(zip(rng.uniform(-0.3, 0.3, calls).tolist(),
                       rng.uniform(-0.15, 0.15, calls).tolist()))
-    per_call = []
-    for s, a in inputs:
+    cambers = rng.uniform(-0.05, 0.05, calls).tolist()
+    per_call, per_camber_call = [], []
+    for (s, a), g in zip(inputs, cambers):   # alternate, so load hits both alike
         start = time.perf_counter()
         brush.combined_slip(FILLED, TABLE1, s, a)
-        per_call.append(time.perf_counter() - start)
+        middle = time.perf_counter()
+        brush.combined_slip(FILLED, TABLE1, s, a, camber=g)
+        per_call.append(middle - start)
+        per_camber_call.append(time.perf_counter() - middle)
 
     print(f'Longitudinal curve, {POINTS} slip points in [0, 0.3], median of {REPEATS} '
           f'(Table 1, L0 = 8 mm unless stated, filled tread illustrative)\n')
@@ -85,7 +89,9 @@ def main() -> int:
           f'{medians["modified brush, table rebuilt"] / base:.2f}x)')
     print(f'\nScalar combined_slip (node cycle), {calls} random calls: median '
           f'{1e6 * statistics.median(per_call):.1f} us, '
-          f'p99 {1e6 * float(np.percentile(per_call, 99)):.1f} us')
+          f'p99 {1e6 * float(np.percentile(per_call, 99)):.1f} us; with camber: median '
+          f'{1e6 * statistics.median(per_camber_call):.1f} us '
+          f'({statistics.median(per_camber_call) / statistics.median(per_call):.1f}x)')
     return 0
 
 

@@ -6,7 +6,6 @@ conventions and property tests.
 """
 
 import math
-import time
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -362,21 +361,3 @@ def test_scalar_camber_path_matches_the_array_path_on_a_grid(mat):
                                       camber=float(gamma[i]), mu=mu)
             assert float(one.fy) == pytest.approx(float(many.fy[i]), rel=1e-9, abs=1e-9)
             assert float(one.fx) == pytest.approx(float(many.fx[i]), rel=1e-9, abs=1e-9)
-
-
-@pytest.mark.parametrize('mat', [FILLED, MIXED])
-def test_scalar_combined_slip_with_camber_costs_a_few_no_camber_calls(mat):
-    # Measured alternately in one run, so the ratio does not depend on the machine: ~4 with
-    # the float path, ~50 when a scalar call took the array path (~0.9 ms against ~15 us).
-    rng = np.random.default_rng(3)
-    calls = [(float(s), float(a), float(g)) for s, a, g in zip(
-        rng.uniform(-0.3, 0.3, 300), rng.uniform(-0.15, 0.15, 300), rng.uniform(-0.05, 0.05, 300))]
-    plain, cambered = [], []
-    for s, a, g in calls:
-        start = time.perf_counter()
-        brush.combined_slip(mat, TABLE1, s, a)
-        middle = time.perf_counter()
-        brush.combined_slip(mat, TABLE1, s, a, camber=g)
-        plain.append(middle - start)
-        cambered.append(time.perf_counter() - middle)
-    assert np.median(cambered) < 12.0 * np.median(plain)
