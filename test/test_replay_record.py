@@ -248,3 +248,27 @@ def test_bad_ros_args_are_one_line(tmp_path, name):
     line = _one_line_error(_run(name, target, *extra, '--ros-args', '--bogus'), code=2)
     assert 'ros-args' in line
     assert not (tmp_path / 'out').exists()
+
+
+def test_replay_starts_when_the_subscriptions_are_stable(tmp_path):
+    """Without --wait-for, one listener on one of two topics starts the replay within ~1 s."""
+    start = 1_767_225_600 * 10 ** 9
+    bag = tmp_path / 'bag'
+    write_bag(bag, {'/a': m.JOINT_STATE, '/b': m.JOINT_STATE},
+              [(t, start + k, m.joint_state(start + k, ['j'])) for k in range(5)
+               for t in ('/a', '/b')])
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = rclpy.create_node('half_listener', context=context)
+        node.create_subscription(JointState, '/a', lambda msg: None, QOS)
+        began = time.monotonic()
+        out = _run('replay', bag, '--wait-timeout', '20')
+        elapsed = time.monotonic() - began
+        node.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+    assert out.returncode == 0, out.stderr
+    assert 'warning' not in out.stderr
+    # Well before the 20 s timeout (about 1 s of stable graph plus start-up).
+    assert elapsed < 15.0

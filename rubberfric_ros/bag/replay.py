@@ -24,6 +24,10 @@ from rubberfric_ros.bag import BagError
 PROG = 'replay'
 # Topics that only hold the synthetic truth: nobody is expected to subscribe to them.
 GROUND_TRUTH_MARK = '/ground_truth/'
+# Without --wait-for, the replay also starts once some topic has a subscriber and the set of
+# subscriptions has not changed for this long [s]: a single estimator does not listen to the
+# other tires' tread topics, and should not have to wait for the timeout.
+STABLE_GRAPH = 1.0
 
 
 class _Parser(argparse.ArgumentParser):
@@ -83,8 +87,10 @@ def build_parser() -> argparse.ArgumentParser:
                              'subscribers)')
     parser.add_argument('--wait-for', type=_wait_spec, action='append', default=[],
                         metavar='TOPIC=COUNT',
-                        help='subscribers to wait for on TOPIC before starting (default: 1 on '
-                             'every replayed topic except ground truth); repeatable')
+                        help='subscribers to wait for on TOPIC before starting; repeatable '
+                             '(default: 1 on every replayed topic except ground truth, or, '
+                             'once some topic has one, no change in the subscriptions for '
+                             f'{STABLE_GRAPH:g} s)')
     parser.add_argument('--wait-timeout', type=_non_negative, default=10.0, metavar='S',
                         help='longest wait for subscribers [s] (default 10; 0 = do not wait); '
                              'after it the replay starts anyway, with a warning')
@@ -154,14 +160,22 @@ def _sleep_until(deadline: float, stop: _Stop) -> None:
         time.sleep(min(left, 0.05))
 
 
-def _wait_for_subscribers(node, publishers, wanted: dict, timeout: float, stop: _Stop) -> None:
+def _wait_for_subscribers(node, publishers, wanted: dict, timeout: float, stop: _Stop,
+                          strict: bool) -> None:
     deadline = time.monotonic() + timeout
+    last_counts = None
+    stable_since = time.monotonic()
     while not stop.signum:
-        missing = {t: n for t, n in wanted.items()
-                   if publishers[t].get_subscription_count() < n}
+        counts = {t: publishers[t].get_subscription_count() for t in wanted}
+        missing = {t: n for t, n in wanted.items() if counts[t] < n}
         if not missing:
             return
-        if time.monotonic() >= deadline:
+        now = time.monotonic()
+        if counts != last_counts:
+            last_counts, stable_since = counts, now
+        elif not strict and any(counts.values()) and now - stable_since >= STABLE_GRAPH:
+            return
+        if now >= deadline:
             text = ', '.join(f'{t} ({publishers[t].get_subscription_count()}/{n})'
                              for t, n in missing.items())
             sys.stderr.write(f'{PROG}: warning: starting without every subscriber after '
@@ -197,12 +211,15 @@ def run(args) -> int:
         clock_pub = None
         if args.clock:
             from rosgraph_msgs.msg import Clock
-            clock_pub = node.create_publisher(Clock, '/clock', QoSProfile(depth=10))
+            # The same deep history as the data topics: a subscriber whose side of discovery
+            # finishes late still gets every tick (reliable resends from the history).
+            clock_pub = node.create_publisher(Clock, '/clock', qos)
             publishers['/clock'] = clock_pub
         wanted = {t: 1 for t in plan.topics if GROUND_TRUTH_MARK not in t}
         wanted.update(dict(args.wait_for))
         if args.wait_timeout > 0:
-            _wait_for_subscribers(node, publishers, wanted, args.wait_timeout, stop)
+            _wait_for_subscribers(node, publishers, wanted, args.wait_timeout, stop,
+                                  strict=bool(args.wait_for))
             _sleep_until(time.monotonic() + args.settle, stop)
         count = _publish(plan, publishers, clock_pub, args.rate, args.loop, stop,
                          args.same_stamp_gap)
