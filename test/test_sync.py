@@ -70,3 +70,44 @@ def test_non_finite_stamp_rejected():
     with pytest.raises(ValueError, match='future_tolerance'):
         LatestSampleSync(future_tolerance=-1.0)
     assert sync.observe(math.inf) == 0.0
+
+
+def test_at_returns_the_sample_that_was_latest_at_the_cycle_stamp():
+    """A lagging cycle (stamp behind the newest sample) is paired with the sample of its time."""
+    sync = LatestSampleSync(future_tolerance=0.05)
+    for k in range(10):                     # 100 Hz velocity, stamps 0.00 ... 0.09 s
+        sync.put('v', 0.01 * k, k)
+    assert sync.at('v', 0.045).value == 4   # newest at or before 45 ms
+    assert sync.at('v', 0.05).value == 5    # a sample exactly at the stamp counts
+    assert sync.at('v', 0.2).value == 9     # ahead of every sample: the newest
+    assert sync.at('v', -0.01).value == 0   # before every sample: the earliest (caller ages it)
+    assert sync.latest('v').value == 9      # latest() is unchanged: the newest received
+    assert sync.at('missing', 0.0) is None
+
+
+def test_at_history_is_bounded_and_cleared_by_reset():
+    """Only ``history`` samples are kept per input; reset forgets them."""
+    sync = LatestSampleSync(future_tolerance=0.0, history=3)
+    for k in range(6):
+        sync.put('v', float(k), k)
+    assert sync.at('v', 0.5).value == 3     # 0, 1, 2 fell out of the history
+    sync.reset()
+    assert sync.at('v', 10.0) is None
+
+
+def test_at_drops_the_old_timeline_on_a_backward_jump():
+    """After a backward jump no sample of the old timeline is paired with the new one."""
+    sync = LatestSampleSync(future_tolerance=0.01)
+    for k in range(5):
+        sync.put('v', 100.0 + 0.01 * k, k)
+    sync.observe(100.04)
+    sync.put('v', 0.0, 'new')               # the bag restarted
+    assert sync.observe(0.005) > 99.0
+    assert sync.at('v', 0.005).value == 'new'
+    assert sync.at('v', 100.03).value == 'new'   # the old samples are gone
+
+
+def test_history_must_hold_a_sample():
+    """A history of zero samples is refused."""
+    with pytest.raises(ValueError, match='history'):
+        LatestSampleSync(history=0)

@@ -5,6 +5,11 @@ The estimator cycle is driven by one input (wheel speed); the others (velocity, 
 used as their latest sample if it is no older than ``max_age`` relative to the cycle stamp.
 Stamps are message stamps [s], not arrival times, so a replayed bag gives the same result.
 
+"Latest" means latest as of the cycle stamp (:meth:`LatestSampleSync.at`): a short history of
+each input is kept, so a node that lags behind its wheel-speed queue, or receives a velocity
+sample just before the wheel speed of an earlier stamp, still pairs each cycle with the sample
+that was current at that cycle's stamp rather than with one from its future.
+
 Backward jumps: the driving input's stamps only move forward, so a cycle stamp earlier than
 the previous one means the clock jumped back (a bag looped, a simulator reset). Then every
 sample of the old timeline is dropped: all samples stored before the previous cycle, and any
@@ -14,6 +19,7 @@ old timeline and the first of the new one, stamped consistently with the new one
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 import math
 from typing import Any, Generic, Optional, TypeVar
@@ -41,13 +47,17 @@ class LatestSampleSync:
     backward jump. :attr:`resets` counts the backward jumps seen by :meth:`observe`.
     """
 
-    def __init__(self, future_tolerance: float = 0.01) -> None:
-        """Create an empty synchroniser (tolerance in seconds, >= 0)."""
+    def __init__(self, future_tolerance: float = 0.01, history: int = 64) -> None:
+        """Create an empty synchroniser (tolerance [s] >= 0; ``history`` samples per input)."""
         if not (math.isfinite(future_tolerance) and future_tolerance >= 0.0):
             raise ValueError(
                 f'future_tolerance must be finite and >= 0 s, got {future_tolerance!r}')
+        if int(history) < 1:
+            raise ValueError(f'history must be at least 1 sample, got {history!r}')
         self.future_tolerance = float(future_tolerance)
+        self.history = int(history)
         self._samples: dict[str, Sample[Any]] = {}
+        self._history: dict[str, deque] = {}
         self._seq = 0
         self._cycle_stamp = -math.inf
         self._cycle_seq = 0
@@ -59,7 +69,9 @@ class LatestSampleSync:
         if not math.isfinite(stamp):
             raise ValueError(f'stamp of {name!r} must be finite, got {stamp!r}')
         self._seq += 1
-        self._samples[name] = Sample(stamp, value, self._seq)
+        sample = Sample(stamp, value, self._seq)
+        self._samples[name] = sample
+        self._history.setdefault(name, deque(maxlen=self.history)).append(sample)
 
     def observe(self, stamp: float) -> float:
         """
@@ -76,6 +88,9 @@ class LatestSampleSync:
             limit = stamp + self.future_tolerance
             self._samples = {name: s for name, s in self._samples.items()
                              if s.seq > self._cycle_seq and s.stamp <= limit}
+            for name, kept in self._history.items():
+                survivors = [s for s in kept if s.seq > self._cycle_seq and s.stamp <= limit]
+                self._history[name] = deque(survivors, maxlen=self.history)
             self.resets += 1
         self._cycle_stamp = stamp
         self._cycle_seq = self._seq
@@ -84,6 +99,23 @@ class LatestSampleSync:
     def latest(self, name: str) -> Optional[Sample[Any]]:
         """Return the latest sample of ``name`` regardless of age, or None."""
         return self._samples.get(name)
+
+    def at(self, name: str, stamp: float) -> Optional[Sample[Any]]:
+        """
+        Return the sample of ``name`` that was the latest at ``stamp`` [s], or None.
+
+        That is the most recently received sample stamped at or before ``stamp``; when every
+        stored sample lies after ``stamp``, the earliest of them (the freshness check of the
+        caller then decides whether it is close enough).
+        """
+        kept = self._history.get(name)
+        if not kept:
+            return None
+        stamp = float(stamp)
+        for sample in reversed(kept):
+            if sample.stamp <= stamp:
+                return sample
+        return min(kept, key=lambda s: s.stamp)
 
     def age(self, name: str, stamp: float) -> float:
         """Return the age [s] of ``name``'s latest sample at ``stamp`` (inf when none)."""
@@ -109,5 +141,6 @@ class LatestSampleSync:
     def reset(self) -> None:
         """Forget every sample and the last cycle stamp."""
         self._samples.clear()
+        self._history.clear()
         self._cycle_stamp = -math.inf
         self._cycle_seq = self._seq

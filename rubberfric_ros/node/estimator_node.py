@@ -43,7 +43,9 @@ from sensor_msgs.msg import JointState
 __all__ = ['EstimatorNode', 'ConfigError', 'main', 'OUTPUT_QOS']
 
 OUTPUT_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-_RELIABLE_INPUT_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+# Reliable inputs are chosen so that nothing is lost: a queue of 10 overflowed (and dropped
+# messages despite "reliable") whenever the node fell 10 ms behind a 1 kHz stream.
+_RELIABLE_INPUT_QOS = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
 _PARAMETER_TYPES = {float: ParameterType.PARAMETER_DOUBLE, str: ParameterType.PARAMETER_STRING,
                     bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER}
 # Cycle times kept for the statistics of one diagnostics period (1 kHz for a few seconds).
@@ -190,8 +192,8 @@ class EstimatorNode(Node):
         sample = self._sync.latest(name)
         return math.nan if sample is None else sample.stamp
 
-    def _latest(self, name: str):
-        sample = self._sync.latest(name)
+    def _current_at(self, name: str, stamp: float):
+        sample = self._sync.at(name, stamp)
         return None if sample is None else sample.value
 
     def _on_wheel_speed(self, msg: JointState) -> None:
@@ -210,8 +212,8 @@ class EstimatorNode(Node):
         else:
             try:
                 result = self._estimator.cycle(stamp, wheel_speed,
-                                               self._latest('vehicle_velocity'),
-                                               self._latest('steering'))
+                                               self._current_at('vehicle_velocity', stamp),
+                                               self._current_at('steering', stamp))
             except (ArithmeticError, ValueError) as error:
                 # A message the checks let through but the models cannot digest: report it
                 # like any invalid input instead of letting the callback kill the node.
