@@ -19,6 +19,7 @@ import sys
 import time
 
 from rubberfric_ros.bag import BagError
+from rubberfric_ros.bag.command import non_negative, run_command
 
 PROG = 'record'
 
@@ -40,16 +41,6 @@ def _type_spec(text: str) -> tuple[str, str]:
     return topic, msgtype
 
 
-def _non_negative(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'expected a number, got {text!r}') from None
-    if not value >= 0 or value == float('inf'):
-        raise argparse.ArgumentTypeError(f'must be a finite number >= 0, got {text!r}')
-    return value
-
-
 def build_parser() -> argparse.ArgumentParser:
     """Return the command-line parser of ``record``."""
     parser = _Parser(prog=PROG, description='Record live topics into a rosbag2 MCAP bag; '
@@ -62,9 +53,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help='subscription QoS (default reliable)')
     parser.add_argument('--depth', type=int, default=1000,
                         help='subscription queue depth (default 1000)')
-    parser.add_argument('--duration', type=_non_negative, default=0.0, metavar='S',
+    parser.add_argument('--duration', type=non_negative, default=0.0, metavar='S',
                         help='stop after S seconds (default 0: until SIGINT / SIGTERM)')
-    parser.add_argument('--idle-timeout', type=_non_negative, default=0.0, metavar='S',
+    parser.add_argument('--idle-timeout', type=non_negative, default=0.0, metavar='S',
                         help='stop S seconds after the last message, once one arrived '
                              '(default 0: never)')
     parser.add_argument('--wait-publishers', action='store_true',
@@ -193,20 +184,7 @@ def run(args) -> int:
 
 def main(argv=None) -> int:
     """Console entry point ``record``."""
-    from rclpy.utilities import remove_ros_args
-    full = list(sys.argv if argv is None else [PROG] + list(argv))
-    try:
-        stripped = remove_ros_args(full)
-    except Exception as exc:  # rclpy's argument errors share no public base class
-        sys.stderr.write(f'{PROG}: error: bad --ros-args: {str(exc).splitlines()[0]}\n')
-        return 2
-    args = build_parser().parse_args(stripped[1:])
-    args.ros_args = full
-    try:
-        return run(args)
-    except BagError as exc:
-        sys.stderr.write(f'{PROG}: error: {exc}\n')
-        return 1
+    return run_command(PROG, build_parser, run, argv)
 
 
 if __name__ == '__main__':

@@ -20,6 +20,7 @@ import sys
 import time
 
 from rubberfric_ros.bag import BagError
+from rubberfric_ros.bag.command import non_negative, positive, run_command
 
 PROG = 'replay'
 # Topics that only hold the synthetic truth: nobody is expected to subscribe to them.
@@ -38,26 +39,6 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def _positive(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'expected a number, got {text!r}') from None
-    if not value > 0 or value == float('inf'):
-        raise argparse.ArgumentTypeError(f'must be a positive finite number, got {text!r}')
-    return value
-
-
-def _non_negative(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'expected a number, got {text!r}') from None
-    if not value >= 0 or value == float('inf'):
-        raise argparse.ArgumentTypeError(f'must be a finite number >= 0, got {text!r}')
-    return value
-
-
 def _wait_spec(text: str) -> tuple[str, int]:
     topic, sep, count = text.rpartition('=')
     try:
@@ -74,7 +55,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog=PROG, description='Publish a bag on live topics with its original '
                      'timing (raw CDR bytes), optionally with /clock.')
     parser.add_argument('bag', help='rosbag2 folder (or a single .mcap file)')
-    parser.add_argument('--rate', type=_positive, default=1.0,
+    parser.add_argument('--rate', type=positive, default=1.0,
                         help='playback speed factor (default 1.0: original timing)')
     parser.add_argument('--clock', action='store_true',
                         help='also publish /clock with the bag time (for use_sim_time)')
@@ -91,13 +72,13 @@ def build_parser() -> argparse.ArgumentParser:
                              '(default: 1 on every replayed topic except ground truth, or, '
                              'once some topic has one, no change in the subscriptions for '
                              f'{STABLE_GRAPH:g} s)')
-    parser.add_argument('--wait-timeout', type=_non_negative, default=10.0, metavar='S',
+    parser.add_argument('--wait-timeout', type=non_negative, default=10.0, metavar='S',
                         help='longest wait for subscribers [s] (default 10; 0 = do not wait); '
                              'after it the replay starts anyway, with a warning')
-    parser.add_argument('--settle', type=_non_negative, default=0.3, metavar='S',
+    parser.add_argument('--settle', type=non_negative, default=0.3, metavar='S',
                         help='pause after the subscribers matched, for discovery to finish on '
                              'their side [s] (default 0.3)')
-    parser.add_argument('--same-stamp-gap', type=_non_negative, default=0.0, metavar='S',
+    parser.add_argument('--same-stamp-gap', type=non_negative, default=0.0, metavar='S',
                         help='wall-time gap between messages of equal bag time on different '
                              'topics [s] (default 0), so that a subscriber handles them in bag '
                              'order, e.g. a velocity before the wheel speed of its stamp')
@@ -276,23 +257,7 @@ def _publish(plan: Plan, publishers, clock_pub, rate: float, loop: bool, stop: _
 
 def main(argv=None) -> int:
     """Console entry point ``replay``."""
-    from rclpy.utilities import remove_ros_args
-    full = list(sys.argv if argv is None else [PROG] + list(argv))
-    try:
-        stripped = remove_ros_args(full)
-    except Exception as exc:  # rclpy's argument errors share no public base class
-        sys.stderr.write(f'{PROG}: error: bad --ros-args: {str(exc).splitlines()[0]}\n')
-        return 2
-    args = build_parser().parse_args(stripped[1:])
-    args.ros_args = full
-    try:
-        return run(args)
-    except BagError as exc:
-        sys.stderr.write(f'{PROG}: error: {exc}\n')
-        return 1
-    except KeyboardInterrupt:
-        sys.stderr.write(f'{PROG}: interrupted\n')
-        return 130
+    return run_command(PROG, build_parser, run, argv)
 
 
 if __name__ == '__main__':

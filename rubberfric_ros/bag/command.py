@@ -1,0 +1,64 @@
+"""
+What the ``replay`` and ``record`` executables share: argument types and the entry point.
+
+Both accept ROS arguments (``--ros-args ...``) beside their own, and both turn a user mistake
+into one line on stderr with a non-zero exit: 2 for bad arguments, 1 for a bag that cannot be
+read or written, 130 when interrupted.
+"""
+
+import argparse
+import sys
+from typing import Callable, Optional, Sequence
+
+from rubberfric_ros.bag import BagError
+
+
+def positive(text: str) -> float:
+    """Parse a positive finite number (an argparse ``type=``)."""
+    value = _number(text)
+    if not value > 0 or value == float('inf'):
+        raise argparse.ArgumentTypeError(f'must be a positive finite number, got {text!r}')
+    return value
+
+
+def non_negative(text: str) -> float:
+    """Parse a finite number >= 0 (an argparse ``type=``)."""
+    value = _number(text)
+    if not value >= 0 or value == float('inf'):
+        raise argparse.ArgumentTypeError(f'must be a finite number >= 0, got {text!r}')
+    return value
+
+
+def _number(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected a number, got {text!r}') from None
+
+
+def run_command(prog: str, build_parser: Callable[[], argparse.ArgumentParser],
+                run: Callable[[argparse.Namespace], int],
+                argv: Optional[Sequence[str]] = None) -> int:
+    """
+    Parse ``argv`` (default ``sys.argv``) without its ROS arguments and call ``run``.
+
+    The full argument list, ROS arguments included, is passed on as ``args.ros_args`` for
+    ``rclpy.init``.
+    """
+    from rclpy.utilities import remove_ros_args
+    full = list(sys.argv if argv is None else [prog] + list(argv))
+    try:
+        stripped = remove_ros_args(full)
+    except Exception as exc:  # rclpy's argument errors share no public base class
+        sys.stderr.write(f'{prog}: error: bad --ros-args: {str(exc).splitlines()[0]}\n')
+        return 2
+    args = build_parser().parse_args(stripped[1:])
+    args.ros_args = full
+    try:
+        return run(args)
+    except BagError as exc:
+        sys.stderr.write(f'{prog}: error: {exc}\n')
+        return 1
+    except KeyboardInterrupt:
+        sys.stderr.write(f'{prog}: interrupted\n')
+        return 130
