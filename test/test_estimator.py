@@ -263,3 +263,38 @@ def test_tread_pass_sets_mu_tread_for_later_cycles():
     assert est.cycle(0.01, omega(20.0), forward()).friction.mu_tread == pytest.approx(0.9)
     flat = est.tread(3.2, TreadProfile(0.1, 0.0, 0.001, np.zeros(101), np.zeros(0), 0.0))
     assert flat.status == Status.LOW_EXCITATION and math.isnan(flat.friction.mu_tread)
+
+
+def test_tread_pass_after_a_refused_cycle_does_not_repeat_old_model_fields():
+    """A stale cycle clears the model fields that the next tread pass reports."""
+    est = TireEstimator(EstimatorConfig())
+    ok = est.cycle(1.0, 20.0 / 0.3 * 0.9, VelocitySample(1.0, 20.0, 0.0, 0.0), None)
+    assert ok.status == Status.OK and math.isfinite(ok.friction.slip_ratio)
+    stale = est.cycle(9.0, 60.0, VelocitySample(1.0, 20.0, 0.0, 0.0), None)
+    assert stale.status == Status.STALE_INPUT
+    profile = TreadProfile(0.1, 0.0015, 0.003, np.zeros(32))
+    passed = est.tread(9.0, profile)
+    assert math.isnan(passed.friction.slip_ratio)
+    assert math.isnan(passed.friction.mu_utilized)
+
+
+# design.md, section "Parameters", copied by hand: the contract other people's YAML relies on.
+# (The estimator.yaml and docs tests compare generated text with the table; this one pins names.)
+DESIGN_PARAMETERS = [
+    'wheel_joint', 'steering_joint', 'tire_frame', 'input_qos', 'max_input_age', 'min_speed',
+    'wheel_x', 'wheel_y', 'effective_radius',
+    'normal_load', 'contact_length', 'contact_width', 'tread_thickness', 'camber', 'mu',
+    'lopez_pamies.mu1', 'lopez_pamies.mu2', 'lopez_pamies.alpha1', 'lopez_pamies.alpha2',
+    'payne.E0', 'payne.E1', 'payne.tau', 'payne.alpha', 'payne.c', 'payne.m',
+    'surface.wavelength', 'surface.amplitude', 'strain_amplitude', 'normal_stress',
+    'sliding_friction',
+]
+
+
+def test_every_parameter_named_in_the_design_contract_is_declared():
+    """Each parameter design.md names exists under exactly that name."""
+    declared = {spec.name for spec in PARAMETERS}
+    missing = [name for name in DESIGN_PARAMETERS if name not in declared]
+    assert not missing, f'design.md parameters not declared: {missing}'
+    choices = {spec.name: spec for spec in PARAMETERS}['sliding_friction']
+    assert 'constant' in repr(choices) and 'heinrich_kluppel' in repr(choices)

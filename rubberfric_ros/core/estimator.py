@@ -380,7 +380,11 @@ class TireEstimator:
         return FrictionFields(**base)
 
     def _refuse(self, stamp: float, status: Status, reason: str, start: float) -> CycleResult:
-        return CycleResult(stamp, status, None, self._fields(), reason,
+        fields_ = self._fields()
+        # A tread pass reports the model fields of the latest cycle: after a refused cycle
+        # those are unknown (NaN), not the values of the last cycle that computed.
+        self._last = fields_
+        return CycleResult(stamp, status, None, fields_, reason,
                            compute_time=time.perf_counter() - start)
 
     def invalid(self, stamp: float, reason: str) -> CycleResult:

@@ -14,6 +14,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from rubberfric_ros.core._text import excerpt
 from scipy.optimize import least_squares
 
 # Exponents at or below 1/2 give a shear stress bounded in g (a = 1/2) or falling at large g,
@@ -273,8 +274,11 @@ def read_uniaxial_csv(path) -> tuple[np.ndarray, np.ndarray]:
         lines = [(n, line) for n, line in enumerate(handle, start=1)
                  if line.strip() and not line.lstrip().startswith('#')]
     for index, (number, line) in enumerate(lines):
-        row = next(csv.reader([line]))
         where = f'{path}:{number}'
+        try:
+            row = next(csv.reader([line]))
+        except csv.Error as exc:    # e.g. a field over the csv module's size limit
+            raise ValueError(f'{where}: unreadable CSV row ({exc})') from None
         if len(row) != 2:
             raise ValueError(f'{where}: expected 2 columns (stretch, nominal stress), '
                              f'got {len(row)}')
@@ -285,9 +289,9 @@ def read_uniaxial_csv(path) -> tuple[np.ndarray, np.ndarray]:
                 unit = row[1].strip().lower().rsplit('_', 1)[-1]
                 scale = _UNITS.get(unit, 1.0)
                 continue
-            raise ValueError(f'{where}: non-numeric value in {line.strip()!r}') from None
+            raise ValueError(f'{where}: non-numeric value in {excerpt(line)}') from None
         if not all(math.isfinite(v) for v in values):
-            raise ValueError(f'{where}: non-finite value in {line.strip()!r}')
+            raise ValueError(f'{where}: non-finite value in {excerpt(line)}')
         if values[0] <= 0:
             raise ValueError(f'{where}: stretch must be > 0, got {values[0]!r}')
         stretch.append(values[0])

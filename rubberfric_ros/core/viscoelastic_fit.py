@@ -25,6 +25,7 @@ from typing import Union
 
 import numpy as np
 from numpy.typing import ArrayLike
+from rubberfric_ros.core._text import excerpt
 from rubberfric_ros.core.viscoelastic import PayneFSLS
 from scipy import optimize
 
@@ -94,7 +95,7 @@ def parse_dma_csv(text: str, name: str = '<csv>') -> DmaData:
                 raise ValueError(
                     f'{name}:{number}: expected the header '
                     f'"frequency_hz,strain_amplitude,storage_modulus_pa,loss_modulus_pa" '
-                    f'(or angular_frequency_rad_s first), got {line!r}')
+                    f'(or angular_frequency_rad_s first), got {excerpt(line)}')
             scale = _FREQUENCY_COLUMNS[head[0]]
             continue
         if len(cells) != 4:
@@ -103,12 +104,12 @@ def parse_dma_csv(text: str, name: str = '<csv>') -> DmaData:
         try:
             values = [float(cell) for cell in cells]
         except ValueError:
-            raise ValueError(f'{name}:{number}: non-numeric value in {line!r}') from None
+            raise ValueError(f'{name}:{number}: non-numeric value in {excerpt(line)}') from None
         if not all(math.isfinite(x) for x in values):
-            raise ValueError(f'{name}:{number}: non-finite value in {line!r}')
+            raise ValueError(f'{name}:{number}: non-finite value in {excerpt(line)}')
         if not all(x > 0 for x in values):
             raise ValueError(f'{name}:{number}: frequency, strain amplitude, storage and loss '
-                             f'moduli must all be > 0, got {line!r}')
+                             f'moduli must all be > 0, got {excerpt(line)}')
         rows.append(values)
     if scale is None:
         raise ValueError(f'{name}: empty file (no header, no data)')
