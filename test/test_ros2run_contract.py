@@ -102,3 +102,17 @@ def test_out_of_range_parameter_exits_non_zero_with_the_reason():
     text = done.stderr.decode() + done.stdout.decode()
     assert 'min_speed' in text and 'range' in text
     assert 'Traceback' not in text
+
+
+@pytest.mark.parametrize('ros_args', [['--bogus'], ['--params-file', '/nonexistent/p.yaml']],
+                         ids=['unknown ROS argument', 'missing params file'])
+def test_bad_ros_arguments_are_one_error_line_and_exit_2(ros_args):
+    """A mistake in --ros-args is a user mistake: our one line, exit code 2, no traceback."""
+    path = resolve('estimator')
+    done = subprocess.run([path, '--ros-args', *ros_args], env=child_env(),
+                          capture_output=True, timeout=30)
+    assert done.returncode == 2
+    ours = [line for line in done.stderr.decode().splitlines()
+            if line.startswith('estimator: error:')]
+    assert len(ours) == 1
+    assert 'Traceback' not in done.stderr.decode() + done.stdout.decode()

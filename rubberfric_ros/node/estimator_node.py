@@ -316,7 +316,13 @@ def main(args: Optional[list[str]] = None) -> int:
         os.environ['AMENT_PREFIX_PATH'] = sys.prefix
     # rclpy's handlers (SIGINT and SIGTERM) shut the context down and wake the executor at
     # once: ros2 run forwards no SIGINT, so SIGTERM is how a supervisor stops us.
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.ALL)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.ALL)
+    except Exception as error:  # noqa: B902 -- rclpy's argument errors share no public base
+        # A bad --ros-args or an unreadable --params-file is a user mistake: one line, exit 2.
+        first = str(error).strip().splitlines()[0] if str(error).strip() else repr(error)
+        sys.stderr.write(f'estimator: error: bad ROS arguments: {first}\n')
+        return 2
     node = None
     code = 0
     try:
