@@ -344,3 +344,16 @@ def test_backward_jump_drops_the_old_timeline(harness):
     assert h.wheel(20.02)[0].status == FrictionEstimate.STATUS_OK
     values = {kv.key: kv.value for kv in h.node.diagnostics().values}
     assert values['sync.time_jumps'] == '1'
+
+
+def test_a_cycle_pairs_with_the_sample_current_at_its_stamp(harness):
+    """A lagging cycle uses the velocity of its own time; a fresh one just ahead beats a stale."""
+    h = harness(max_input_age=0.05)
+    h.velocity(1.00, 20.0)
+    h.velocity(1.01, 10.0)       # received before the wheel speed stamped 1.005
+    friction, _ = h.wheel(1.005, velocities=(20.0 / R,))
+    assert friction.status == FrictionEstimate.STATUS_OK
+    assert friction.slip_ratio == pytest.approx(0.0, abs=1e-12)   # paired with the 20 m/s
+    h.velocity(3.002, 20.0)      # after a 2 s dropout, 2 ms ahead of the next cycle
+    friction, _ = h.wheel(3.0, velocities=(20.0 / R,))
+    assert friction.status == FrictionEstimate.STATUS_OK

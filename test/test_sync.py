@@ -111,3 +111,13 @@ def test_history_must_hold_a_sample():
     """A history of zero samples is refused."""
     with pytest.raises(ValueError, match='history'):
         LatestSampleSync(history=0)
+
+
+def test_at_prefers_a_fresh_sample_just_ahead_to_a_stale_one_behind():
+    """After a dropout, a sample 2 ms ahead of the stamp beats one 1 s behind it."""
+    sync = LatestSampleSync(future_tolerance=0.05)
+    sync.put('v', 0.0, 'old')
+    sync.put('v', 1.002, 'fresh')
+    assert sync.at('v', 1.0, max_age=0.05).value == 'fresh'
+    assert sync.at('v', 1.0).value == 'old'                 # no age limit: latest at or before
+    assert sync.at('v', 0.5, max_age=0.05).value == 'fresh'  # the caller ages it: 0.5 s ahead

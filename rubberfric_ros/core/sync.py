@@ -100,22 +100,27 @@ class LatestSampleSync:
         """Return the latest sample of ``name`` regardless of age, or None."""
         return self._samples.get(name)
 
-    def at(self, name: str, stamp: float) -> Optional[Sample[Any]]:
+    def at(self, name: str, stamp: float,
+           max_age: float = math.inf) -> Optional[Sample[Any]]:
         """
         Return the sample of ``name`` that was the latest at ``stamp`` [s], or None.
 
-        That is the most recently received sample stamped at or before ``stamp``; when every
-        stored sample lies after ``stamp``, the earliest of them (the freshness check of the
-        caller then decides whether it is close enough).
+        That is the most recently received sample stamped at or before ``stamp``, if it is no
+        older than ``max_age`` [s]; otherwise the earliest sample stamped after ``stamp`` (a
+        fresh sample whose clock runs slightly ahead), and failing that the old one. The
+        caller's freshness check then decides whether the returned sample is usable.
         """
         kept = self._history.get(name)
         if not kept:
             return None
         stamp = float(stamp)
-        for sample in reversed(kept):
-            if sample.stamp <= stamp:
-                return sample
-        return min(kept, key=lambda s: s.stamp)
+        before = next((s for s in reversed(kept) if s.stamp <= stamp), None)
+        if before is not None and stamp - before.stamp <= max_age:
+            return before
+        after = [s for s in kept if s.stamp > stamp]
+        if after:
+            return min(after, key=lambda s: s.stamp)
+        return before
 
     def age(self, name: str, stamp: float) -> float:
         """Return the age [s] of ``name``'s latest sample at ``stamp`` (inf when none)."""

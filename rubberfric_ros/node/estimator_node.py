@@ -193,7 +193,7 @@ class EstimatorNode(Node):
         return math.nan if sample is None else sample.stamp
 
     def _current_at(self, name: str, stamp: float):
-        sample = self._sync.at(name, stamp)
+        sample = self._sync.at(name, stamp, self._config.max_input_age)
         return None if sample is None else sample.value
 
     def _on_wheel_speed(self, msg: JointState) -> None:
