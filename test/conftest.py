@@ -11,8 +11,10 @@ import sys
 import tempfile
 
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-# A domain id of our own, derived from the process id, so parallel runs do not hear each other.
-os.environ.setdefault('RUBBERFRIC_TEST_DOMAIN', str(100 + os.getpid() % 100))
+# A domain id of our own, derived from the process id, so parallel runs do not hear each other;
+# within 1-59, the part of ROS 2's safe range (0-101 on Linux) that the demo (60-99) and the
+# benchmarks (61, 83) do not use. Above 101 the DDS ports run into the ephemeral port range.
+os.environ.setdefault('RUBBERFRIC_TEST_DOMAIN', str(1 + os.getpid() % 59))
 os.environ['ROS_DOMAIN_ID'] = os.environ['RUBBERFRIC_TEST_DOMAIN']
 os.environ.setdefault('ROS_LOG_DIR', tempfile.mkdtemp(prefix='rubberfric-roslog-'))
 os.environ.setdefault('AMENT_PREFIX_PATH', sys.prefix)
