@@ -60,15 +60,24 @@ def test_demo_interrupted_stops_every_child(tmp_path):
     proc = subprocess.Popen([sys.executable, '-m', 'rubberfric_ros.demo', '--out',
                              str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, cwd=REPO_ROOT, env=dict(os.environ))
-    deadline = time.monotonic() + 60
     children = []
-    while time.monotonic() < deadline and len(children) < 5:
-        time.sleep(0.2)
-        children = _children_of(proc.pid)
-    assert len(children) >= 5, 'the demo did not start its estimators and recorder'
-    time.sleep(1.0)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and len(children) < 5:
+            time.sleep(0.2)
+            children = _children_of(proc.pid)
+        assert len(children) >= 5, 'the demo did not start its estimators and recorder'
+        time.sleep(1.0)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        # A failed assert or a timeout must not leave the demo and its children running.
+        for pid in [proc.pid] + children:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+        proc.wait(10)
     assert proc.returncode == 130, err
     assert 'interrupted' in err and 'Traceback' not in err
     for pid in children:

@@ -70,6 +70,15 @@ class Harness:
         ]
         self.spin_until(lambda: all(p.get_subscription_count() > 0 for p in self.pubs.values())
                         and all(s.get_publisher_count() > 0 for s in self.subs[:3]))
+        # Every wrench the node publishes, seen in-process: "no wrench" is then a fact about
+        # the node, not about how long the test waited for DDS to deliver one.
+        self.wrench_stamps = []
+        publish = self.node._contact_pub.publish
+
+        def recording_publish(msg, _publish=publish):
+            self.wrench_stamps.append((msg.header.stamp.sec, msg.header.stamp.nanosec))
+            _publish(msg)
+        self.node._contact_pub.publish = recording_publish
 
     def spin_until(self, condition, timeout=5.0):
         deadline = self.node.get_clock().now().nanoseconds + timeout * 1e9
@@ -103,12 +112,10 @@ class Harness:
         self.pubs['wheel_speed'].publish(msg)
         self.spin_until(lambda: any(f.header.stamp == msg.header.stamp for f in self.friction))
         friction = [f for f in self.friction if f.header.stamp == msg.header.stamp][-1]
-        if friction.status == FrictionEstimate.STATUS_OK:
+        key = (msg.header.stamp.sec, msg.header.stamp.nanosec)
+        if friction.status == FrictionEstimate.STATUS_OK or key in self.wrench_stamps:
             self.spin_until(lambda: any(w.header.stamp == msg.header.stamp
                                         for w in self.contact))
-        else:
-            # A wrench, if one were wrongly sent, is published before the friction message.
-            self.spin_for(0.02)
         wrenches = [w for w in self.contact if w.header.stamp == msg.header.stamp]
         return friction, (wrenches[-1] if wrenches else None)
 
@@ -192,7 +199,6 @@ def test_stale_velocity_or_steering_gives_stale_and_no_wrench(harness):
     h.velocity(1.3, 20.0)
     friction, wrench = h.wheel(1.31)
     assert friction.status == FrictionEstimate.STATUS_STALE_INPUT and wrench is None
-    assert h.node.diagnostics() is not None
     counts = {kv.key: kv.value for kv in h.node.diagnostics().values}
     assert counts['cycles.stale_input'] == '2'
 

@@ -211,11 +211,16 @@ def test_replay_loop_stops_on_sigint(tmp_path):
     proc = subprocess.Popen(_command('replay') + [str(bag), '--loop', '--wait-timeout', '0'],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             cwd=REPO_ROOT, env=dict(os.environ))
-    time.sleep(2.5)
-    assert proc.poll() is None, proc.stderr.read()
-    proc.send_signal(signal.SIGINT)
-    code = proc.wait(20)
-    err = proc.stderr.read()
+    try:
+        time.sleep(2.5)
+        assert proc.poll() is None, proc.stderr.read()
+        proc.send_signal(signal.SIGINT)
+        code = proc.wait(20)
+        err = proc.stderr.read()
+    finally:
+        if proc.poll() is None:     # never leave a looping replay behind
+            proc.kill()
+            proc.wait(10)
     assert code == 130, err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and 'interrupted' in lines[0]
