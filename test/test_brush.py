@@ -34,7 +34,7 @@ def _patch(l0, base=TABLE1):
 
 def _first_crossing(mat, patch, slip):
     """Breakaway xi_b [m] by a dense scan and brentq: independent of brush._solve_u."""
-    length, q = patch.length, patch.mu * 4 * patch.mean_pressure
+    length, q = patch.length, patch.mu * 4 * patch.peak_pressure
 
     def excess(xi):
         return float(mat.shear_stress(slip * xi / patch.tread_thickness)) \
@@ -49,7 +49,7 @@ def _first_crossing(mat, patch, slip):
 
 def _quad_patch(mat, patch, slip, lever=False):
     """Integrate w sigma(xi) [(l/2 - xi)] dxi with the B5 stress, by adaptive quadrature."""
-    length, q = patch.length, patch.mu * 4 * patch.mean_pressure
+    length, q = patch.length, patch.mu * 4 * patch.peak_pressure
     xi_b = _first_crossing(mat, patch, slip)
     arm = (lambda xi: length / 2 - xi) if lever else (lambda xi: 1.0)
     stick = quad(lambda xi: float(mat.shear_stress(slip * xi / patch.tread_thickness))
@@ -88,7 +88,7 @@ def test_lateral_force_and_moment_match_quadrature(mat, alpha_deg):
 def test_camber_force_matches_quadrature(mat, gamma_deg):
     patch = TABLE3
     gamma = math.radians(gamma_deg)
-    length, q = patch.length, patch.mu * 4 * patch.mean_pressure
+    length, q = patch.length, patch.mu * 4 * patch.peak_pressure
 
     def sigma(xi):
         y_g = xi * (length - xi) * math.sin(gamma) / (2 * patch.radius)
@@ -189,7 +189,7 @@ def test_reference_adhesion_fractions_f():
 
 def test_strain_cap_and_linear_ratio_of_physics_finding():
     r = brush.longitudinal_force(FILLED, TABLE1, np.array([0.02, 0.05]))
-    assert float(FILLED.shear_stress(r.g_max[0])) == pytest.approx(1.241 * TABLE1.mean_pressure,
+    assert float(FILLED.shear_stress(r.g_max[0])) == pytest.approx(1.241 * TABLE1.peak_pressure,
                                                                    rel=1e-12)
     assert 0.27 < r.g_max[0] < 0.29
     g_nr = float(brush.longitudinal_force(TRELOAR, TABLE1, 0.02).g_max)
@@ -248,7 +248,7 @@ def test_mu_override_and_bad_inputs():
     arr = brush.combined_slip(FILLED, TABLE1, np.array([0.9, 0.9]), 0.0, mu=np.array([0.3, 0.5]))
     np.testing.assert_allclose(arr.fx, [0.3 * 1962, 0.5 * 1962], rtol=1e-12)
     np.testing.assert_allclose(arr.g_max, FILLED.shear_strain(np.array([0.3, 0.5])
-                                                              * TABLE1.mean_pressure))
+                                                              * TABLE1.peak_pressure))
     for call in (lambda: brush.longitudinal_force(FILLED, TABLE1, 1.2),
                  lambda: brush.combined_slip(FILLED, TABLE1, 0.1, 2.0),
                  lambda: brush.combined_slip(FILLED, TABLE1, 0.1, 0.0, mu=-1.0),
@@ -262,8 +262,8 @@ def test_stress_profile_is_continuous_at_breakaway():
     for l0 in (0.008, 0.016, 0.024):
         patch = _patch(l0)
         sigma = brush.stress_profile(FILLED, patch, 0.12, xi)
-        assert np.max(np.abs(np.diff(sigma))) < 0.01 * 1.241 * patch.mean_pressure
-        assert np.all(sigma <= 1.241 * patch.mean_pressure * (1 + 1e-12))
+        assert np.max(np.abs(np.diff(sigma))) < 0.01 * 1.241 * patch.peak_pressure
+        assert np.all(sigma <= 1.241 * patch.peak_pressure * (1 + 1e-12))
 
 
 # --- property tests ----------------------------------------------------------------------
@@ -299,7 +299,7 @@ def test_properties_finite_bounded_monotone(mat, patch):
 @given(mat=materials, patch=patches)
 def test_properties_continuous_at_full_sliding(mat, patch):
     # Full sliding starts where the small-strain stress slope mu0 S / L0 meets 4 mu p_m / l.
-    s_slide = 4 * patch.mu * patch.mean_pressure * patch.tread_thickness / (mat.mu0 * patch.length)
+    s_slide = 4 * patch.mu * patch.peak_pressure * patch.tread_thickness / (mat.mu0 * patch.length)
     if s_slide >= 1.0:
         return
     mu_fz = patch.mu * patch.normal_load

@@ -16,7 +16,7 @@ K_S = 0.8097e6 * 0.16 * 0.10 ** 2 / (2 * 0.008)
 
 def _quad_stress(patch, k, slip, lever=False):
     """Integrate w min(k S xi, mu p(xi)) [(l/2 - xi)] dxi: linear bristles, not A4-A8."""
-    length, p_m = patch.length, patch.mean_pressure
+    length, p_m = patch.length, patch.peak_pressure
 
     def sigma(xi):
         stick = k * slip * xi

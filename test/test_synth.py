@@ -161,7 +161,7 @@ def test_tread_profile_at_sampled_stamps_matches_the_brush_model():
     tread = data.tread['fl']
     xi = tread.x_start + tread.x_increment * np.arange(tread.longitudinal.shape[1])
     u = xi / TIRE.length
-    pressure = 4 * TIRE.patch().mean_pressure * u * (1 - u)
+    pressure = 4 * TIRE.patch().peak_pressure * u * (1 - u)
     brake = _phase(data, 'brake')
     t = (tread.stamps - data.start_time) * 1e-9
     inside = (t > brake.start) & (t < brake.end)

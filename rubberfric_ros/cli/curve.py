@@ -106,7 +106,7 @@ def run(args) -> int:
     stiffness = brush.linear_stiffness(material, patch)
     if args.linear:
         # The linear law's strain cap, so the output has no NaN.
-        g_max = patch.mu * patch.mean_pressure / material.mu0
+        g_max = patch.mu * patch.peak_pressure / material.mu0
     else:
         g_max = brush.adhesion_strain_cap(material, patch)
     if args.kind == 'longitudinal':

@@ -53,7 +53,7 @@ def linear_stiffness(material: LopezPamies, patch: ContactPatch) -> float:
 def adhesion_strain_cap(material: LopezPamies, patch: ContactPatch, mu=None) -> float:
     """Return g_max = tau^-1(mu p_m) [-], the largest adhesion-zone shear strain (physics.md B)."""
     mu = patch.mu if mu is None else mu
-    return _shear_strain_scalar(material, float(mu) * patch.mean_pressure)
+    return _shear_strain_scalar(material, float(mu) * patch.peak_pressure)
 
 
 def _shear_strain_scalar(material: LopezPamies, tau: float) -> float:
@@ -102,7 +102,7 @@ def breakaway(material: LopezPamies, patch: ContactPatch, slip, mu=None) -> np.n
     s = np.abs(np.asarray(slip, dtype=float))
     mu = patch.mu if mu is None else mu
     c = s * patch.length / patch.tread_thickness
-    return _solve_u(material, c, 4.0 * np.asarray(mu, dtype=float) * patch.mean_pressure)
+    return _solve_u(material, c, 4.0 * np.asarray(mu, dtype=float) * patch.peak_pressure)
 
 
 def _solve_u(material, c, q):
@@ -283,7 +283,7 @@ def _pure(material, patch, slip, mu, stiffness, with_moment=True):
     # Slips below 1e-100 would underflow c^2 below; their forces are zero to round-off anyway.
     slip = np.where(slip < _TINY_SLIP, 0.0, slip)
     c = slip * (length / patch.tread_thickness)
-    u = _solve_u(material, c, 4.0 * mu * patch.mean_pressure)
+    u = _solve_u(material, c, 4.0 * mu * patch.peak_pressure)
     mu_fz = mu * fz
     force = _adhesion_force(material, patch, c, u) + mu_fz * _sliding_share(u)
     if with_moment:
@@ -311,7 +311,7 @@ def _pure_force_only(material, patch, slip, mu, stiffness):
         slip = np.where(tiny, 0.0, slip)
     mu_fz = mu * patch.normal_load
     c = slip * (patch.length / patch.tread_thickness)
-    u = _solve_u(material, c, 4.0 * mu * patch.mean_pressure)
+    u = _solve_u(material, c, 4.0 * mu * patch.peak_pressure)
     energy = material.shear_energy(c * u)
     force = np.divide(energy, c, out=np.zeros_like(c), where=c > 0)
     force *= patch.width * patch.length
@@ -387,7 +387,7 @@ def camber_force(material: LopezPamies, patch: ContactPatch, camber) -> BrushRes
         raise ValueError('camber must be in (-pi/2, pi/2) rad')
     mu = patch.mu
     kappa = _camber_kappa(patch, gamma)
-    force, share = _camber_integral(material, patch, kappa, 4.0 * mu * patch.mean_pressure,
+    force, share = _camber_integral(material, patch, kappa, 4.0 * mu * patch.peak_pressure,
                                     np.ones_like(kappa))
     force = np.sign(gamma) * force
     k_a = linear_stiffness(material, patch)
@@ -517,14 +517,14 @@ def combined_slip(material: LopezPamies, patch: ContactPatch, slip_ratio, slip_a
         if np.any(~(np.abs(gamma) < 0.5 * math.pi)):
             raise ValueError('camber must be in (-pi/2, pi/2) rad')
         kappa = _camber_kappa(patch, gamma)
-        q = 4.0 * np.asarray(mu, dtype=float) * patch.mean_pressure
+        q = 4.0 * np.asarray(mu, dtype=float) * patch.peak_pressure
         fyg, _ = _camber_integral(material, patch, kappa, q, u)
         fy = fy + np.sign(gamma) * fyg
     if np.ndim(mu) == 0:
         g_max = adhesion_strain_cap(material, patch, mu)
         g_max = np.full_like(fx, g_max)
     else:
-        tau = np.asarray(mu, dtype=float) * patch.mean_pressure
+        tau = np.asarray(mu, dtype=float) * patch.peak_pressure
         g_max = np.broadcast_to(material.shear_strain(tau), fx.shape).copy()
     del length, fz
     return CombinedResult(np.asarray(fx), np.asarray(fy), np.asarray(mz),
@@ -543,7 +543,7 @@ def stress_profile(material: LopezPamies, patch: ContactPatch, slip, xi) -> np.n
     xi = np.asarray(xi, dtype=float)
     u_b = float(breakaway(material, patch, s))
     u = xi / patch.length
-    sliding = patch.mu * 4.0 * patch.mean_pressure * u * (1.0 - u)
+    sliding = patch.mu * 4.0 * patch.peak_pressure * u * (1.0 - u)
     adhesion = material.shear_stress(s * xi / patch.tread_thickness)
     return np.where(u <= u_b, adhesion, sliding)
 
@@ -562,7 +562,7 @@ def _combined_scalar(material, patch, s, alpha, mu, camber):
     sa = math.tan(alpha) * (1.0 - s if s > 0 else 1.0)
     magnitude = math.hypot(s, sa)
     fz, w, length = patch.normal_load, patch.width, patch.length
-    p_m = patch.mean_pressure
+    p_m = patch.peak_pressure
     q = 4.0 * mu * p_m
     g_max = _strain_cap_cached(material, mu * p_m)
     fx = fy = mz = 0.0

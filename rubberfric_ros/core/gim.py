@@ -39,7 +39,7 @@ class ContactPatch:
                 raise ValueError(f'{name} must be in ({low:g}, {high:g}], got {value!r}')
 
     @property
-    def mean_pressure(self) -> float:
+    def peak_pressure(self) -> float:
         """Return p_m = 3 Fz / (2 w l) [Pa], the peak of the parabolic pressure (A2)."""
         return 1.5 * self.normal_load / (self.width * self.length)
 

@@ -502,7 +502,7 @@ def _tread_profiles(material, tire, state: _State, index: int, samples: int,
     adh_y = s_a[:, None] * xi[None, :]
     # Sliding: the stress is mu p(xi), so the strain is the inverse shear law of it.
     u = xi / length
-    pressure = 4.0 * tire.patch().mean_pressure * u * (1.0 - u)
+    pressure = 4.0 * tire.patch().peak_pressure * u * (1.0 - u)
     g_slide = material.shear_strain(state.mu[index][:, None] * pressure[None, :])
     slide_x = g_slide * tire.tread_thickness * cos_t
     slide_y = g_slide * tire.tread_thickness * sin_t

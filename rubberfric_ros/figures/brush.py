@@ -168,7 +168,7 @@ def fig_4_4_stress_profile(outdir: Path) -> Path:
     patch = tire('table1', 0.008)
     xi = np.linspace(0.0, patch.length, 801)
     u = xi / patch.length
-    ax.plot(1e3 * xi, 1e-3 * patch.mu * 4 * patch.mean_pressure * u * (1 - u), color='0.75',
+    ax.plot(1e3 * xi, 1e-3 * patch.mu * 4 * patch.peak_pressure * u * (1 - u), color='0.75',
             lw=6, zorder=1, label='sliding stress $\\mu p(\\xi)$')
     for l0, color in zip(TREAD_THICKNESSES, _thickness_colors()):
         patch = tire('table1', l0)
