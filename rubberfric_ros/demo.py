@@ -315,7 +315,7 @@ def evaluate(bag: Path, recorded: Path, out: Path) -> int:
     answered = [int(np.isin(outputs[t].friction_stamps, wheel).sum()) for t in TIRES]
     if min(answered) < wheel.size:
         print(f'warning: {wheel.size * len(TIRES) - sum(answered)} cycles got no output: an '
-              f'estimator fell more than its input queue (reliable, depth 10) behind the replay '
+              f'estimator fell more than its input queue (reliable, depth 200) behind the replay '
               f'on this busy machine; try a lower --rate')
     # Losing a few cycles to a busy machine is reported, not fatal; losing most of them is.
     return 0 if min(answered) >= 0.9 * wheel.size else 1
@@ -329,7 +329,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument('--bag', default=DEFAULT_BAG,
                         help=f'bundled bag name or bag folder (default {DEFAULT_BAG})')
     # Half speed: four estimators, the recorder and the replay share two cores, and an
-    # estimator that falls 10 messages behind its reliable input queue loses data.
+    # estimator that falls 200 messages behind its reliable input queue loses data.
     parser.add_argument('--rate', type=float, default=0.5, help='replay speed (default 0.5)')
     parser.add_argument('--domain-id', type=int,
                         help='ROS_DOMAIN_ID of the demo (default: 60 + pid %% 40)')

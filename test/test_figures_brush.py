@@ -38,16 +38,14 @@ def test_outdir_that_is_a_file_is_an_error(tmp_path, capsys):
     assert len(err) == 1 and 'Traceback' not in err[0]
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason='root can write to read-only folders')
 def test_unwritable_outdir_is_an_error(tmp_path):
-    locked = tmp_path / 'locked'
-    locked.mkdir()
-    locked.chmod(0o500)
-    try:
-        with pytest.raises(OSError):
-            figures.make_all(locked)
-    finally:
-        locked.chmod(0o700)
+    # A folder under a regular file cannot be created, not even by root (CI runs as root, and
+    # root ignores permission bits, so a chmod-ed folder would not test anything there).
+    blocker = tmp_path / 'file'
+    blocker.write_text('x')
+    with pytest.raises(OSError):
+        figures.make_all(blocker / 'sub')
+    assert blocker.read_text() == 'x'
 
 
 def test_failed_write_leaves_no_partial_file(tmp_path, monkeypatch):

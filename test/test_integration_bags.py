@@ -334,7 +334,7 @@ def test_replay_executable_into_the_live_node(context, tmp_path):
     The ``replay`` executable feeds a live node: every wheel speed gives one output.
 
     A short cornering bag at a 100 Hz wheel rate keeps this real-time replay light, so a busy
-    machine cannot make the node fall behind its input queue (reliable, depth 10).
+    machine cannot make the node fall behind its input queue (reliable, depth 200).
     """
     from rubberfric_ros.cli import build_parser
     from rubberfric_ros.cli.synth import run as synth_run
