@@ -30,6 +30,7 @@ import os
 from pathlib import Path
 import platform
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -108,8 +109,13 @@ def listen(out: Path, stop: Path, ready: Path, t0_ns: int) -> int:
         index = max(0, (ns - t0_ns) // (60 * NS))
         return minutes.setdefault(index, {'friction': 0, 'latency_us': []})
 
-    def on_friction(msg) -> None:
-        ns = _stamp_ns(msg.header.stamp)
+    def on_friction(data: bytes) -> None:
+        # Raw CDR, to keep the listener's own CPU low at 1 kHz (it shares the machine with the
+        # node): 4 bytes encapsulation, header.stamp (int32 sec, uint32 nanosec), the frame_id
+        # string (uint32 length with its NUL, then the bytes), then the uint8 status.
+        sec, nanosec, length = struct.unpack_from('<iII', data, 4)
+        ns = sec * NS + nanosec
+        status = data[16 + length]
         if ns % 2:
             # Odd nanoseconds: the estimate of a tread pass (see Inputs.fill).
             counts['tread_friction'] += 1
@@ -117,13 +123,18 @@ def listen(out: Path, stop: Path, ready: Path, t0_ns: int) -> int:
         bucket = minute(ns)
         bucket['friction'] += 1
         bucket['latency_us'].append((time.time_ns() - ns) / 1000.0)
-        statuses[msg.status] = statuses.get(msg.status, 0) + 1
+        statuses[status] = statuses.get(status, 0) + 1
 
     def on_wrench(name):
-        def callback(msg) -> None:
+        def callback(data: bytes) -> None:
+            # Raw CDR as above: after the header, force and torque are six float64, 8-aligned
+            # relative to the start of the payload (byte 4).
             counts[name] += 1
-            w = msg.wrench
-            if not all(math.isfinite(v) for v in (w.force.x, w.force.y, w.force.z, w.torque.z)):
+            (length,) = struct.unpack_from('<I', data, 12)
+            start = 16 + length
+            start += (-(start - 4)) % 8
+            values = struct.unpack_from('<6d', data, start)
+            if not all(math.isfinite(v) for v in values):
                 counts['nonfinite_wrench'] += 1
         return callback
 
@@ -134,11 +145,12 @@ def listen(out: Path, stop: Path, ready: Path, t0_ns: int) -> int:
                 diagnostics.append({'time_ns': time.time_ns(), 'values': values})
 
     subscriptions = [
-        node.create_subscription(FrictionEstimate, f'{NAMESPACE}/friction', on_friction, qos),
+        node.create_subscription(FrictionEstimate, f'{NAMESPACE}/friction', on_friction, qos,
+                                 raw=True),
         node.create_subscription(WrenchStamped, f'{NAMESPACE}/contact_wrench',
-                                 on_wrench('contact_wrench'), qos),
+                                 on_wrench('contact_wrench'), qos, raw=True),
         node.create_subscription(WrenchStamped, f'{NAMESPACE}/tread_wrench',
-                                 on_wrench('tread_wrench'), qos),
+                                 on_wrench('tread_wrench'), qos, raw=True),
         node.create_subscription(DiagnosticArray, '/diagnostics', on_diagnostics, qos),
     ]
     executor = SingleThreadedExecutor()
