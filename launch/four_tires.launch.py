@@ -7,6 +7,11 @@ Every node loads config/estimator.yaml, then ``tires_file`` (default config/four
 the per-tire joints and wheel positions; ``rubberfric synth`` writes the same format beside a
 bag). The shared vehicle topics /wheel_speed, /vehicle_velocity and /steering are remapped
 into each namespace; tread_deformation and the outputs stay per tire (/fl/friction, ...).
+
+config/four_tires.yaml describes an illustrative vehicle (wheels at x = +-1.3 m, default rolling
+radius). To replay a bundled bag, pass its own parameters, ``tires_file:=bags/<name>/params.yaml``
+(front axle +1.2 m, rear -1.4 m, R_e 0.4064 m): with the defaults the slips, and so the forces,
+would be wrong.
 """
 
 from launch import LaunchDescription
