@@ -20,6 +20,8 @@ import sys
 import threading
 import time
 
+from rubberfric_ros.cli.common import OneLineArgumentParser
+
 PROG = 'python -m rubberfric_ros.demo'
 DEFAULT_BAG = 'braking_in_turn'
 OUTPUT_KINDS = {
@@ -35,14 +37,6 @@ class DemoError(Exception):
 
 class _Interrupted(Exception):
     """SIGINT or SIGTERM arrived."""
-
-
-class _Parser(argparse.ArgumentParser):
-    """Argument errors as one line and exit code 2."""
-
-    def error(self, message):
-        sys.stderr.write(f'{PROG}: error: {message}\n')
-        raise SystemExit(2)
 
 
 def bags_dir() -> Path:
@@ -323,7 +317,7 @@ def evaluate(bag: Path, recorded: Path, out: Path) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the demo's command-line parser."""
-    parser = _Parser(
+    parser = OneLineArgumentParser(
         prog=PROG, description="Four live estimators against a bundled bag's ground truth.")
     parser.add_argument('--out', default='out', help='output folder (default out)')
     parser.add_argument('--bag', default=DEFAULT_BAG,

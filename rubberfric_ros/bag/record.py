@@ -20,16 +20,9 @@ import time
 
 from rubberfric_ros.bag import BagError
 from rubberfric_ros.bag.command import non_negative, run_command
+from rubberfric_ros.cli.common import OneLineArgumentParser
 
 PROG = 'record'
-
-
-class _Parser(argparse.ArgumentParser):
-    """Argument errors as one line and exit code 2."""
-
-    def error(self, message):
-        sys.stderr.write(f'{self.prog}: error: {message}\n')
-        raise SystemExit(2)
 
 
 def _type_spec(text: str) -> tuple[str, str]:
@@ -43,8 +36,9 @@ def _type_spec(text: str) -> tuple[str, str]:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the command-line parser of ``record``."""
-    parser = _Parser(prog=PROG, description='Record live topics into a rosbag2 MCAP bag; '
-                     'SIGINT / SIGTERM close it with everything received.')
+    parser = OneLineArgumentParser(
+        prog=PROG, description='Record live topics into a rosbag2 MCAP bag; SIGINT / SIGTERM '
+                               'close it with everything received.')
     parser.add_argument('outdir', help='bag folder to create (must not exist)')
     parser.add_argument('topics', nargs='+', metavar='TOPIC', help='topics to record')
     parser.add_argument('--type', dest='types', type=_type_spec, action='append', default=[],

@@ -21,6 +21,7 @@ import time
 
 from rubberfric_ros.bag import BagError
 from rubberfric_ros.bag.command import non_negative, positive, run_command
+from rubberfric_ros.cli.common import OneLineArgumentParser
 
 PROG = 'replay'
 # Topics that only hold the synthetic truth: nobody is expected to subscribe to them.
@@ -29,14 +30,6 @@ GROUND_TRUTH_MARK = '/ground_truth/'
 # subscriptions has not changed for this long [s]: a single estimator does not listen to the
 # other tires' tread topics, and should not have to wait for the timeout.
 STABLE_GRAPH = 1.0
-
-
-class _Parser(argparse.ArgumentParser):
-    """Argument errors as one line and exit code 2."""
-
-    def error(self, message):
-        sys.stderr.write(f'{self.prog}: error: {message}\n')
-        raise SystemExit(2)
 
 
 def _wait_spec(text: str) -> tuple[str, int]:
@@ -52,8 +45,9 @@ def _wait_spec(text: str) -> tuple[str, int]:
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the command-line parser of ``replay``."""
-    parser = _Parser(prog=PROG, description='Publish a bag on live topics with its original '
-                     'timing (raw CDR bytes), optionally with /clock.')
+    parser = OneLineArgumentParser(
+        prog=PROG, description='Publish a bag on live topics with its original timing (raw CDR '
+                               'bytes), optionally with /clock.')
     parser.add_argument('bag', help='rosbag2 folder (or a single .mcap file)')
     parser.add_argument('--rate', type=positive, default=1.0,
                         help='playback speed factor (default 1.0: original timing)')

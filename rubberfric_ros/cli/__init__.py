@@ -10,7 +10,7 @@ import argparse
 import importlib
 import sys
 
-from rubberfric_ros.cli.common import UsageError
+from rubberfric_ros.cli.common import OneLineArgumentParser, UsageError
 
 # Subcommand name -> module under rubberfric_ros.cli. Modules are imported lazily so that
 # `rubberfric curve` does not pay for matplotlib or rosbags.
@@ -23,18 +23,11 @@ SUBCOMMANDS = {
 }
 
 
-class _Parser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line on stderr and exit code 2."""
-
-    def error(self, message):
-        sys.stderr.write(f'{self.prog}: error: {message}\n')
-        raise SystemExit(2)
-
-
 def build_parser() -> argparse.ArgumentParser:
     """Return the parser with every subcommand registered."""
-    parser = _Parser(prog='rubberfric', description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest='command', required=True, parser_class=_Parser)
+    parser = OneLineArgumentParser(prog='rubberfric', description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest='command', required=True,
+                                parser_class=OneLineArgumentParser)
     for module in SUBCOMMANDS.values():
         qualified = f'rubberfric_ros.cli.{module}'
         try:
