@@ -66,7 +66,12 @@ def run_hyperelastic(args) -> int:
     """Fit the Lopez-Pamies law to the CSV and print constants [Pa] and relative errors."""
     from rubberfric_ros.core.hyperelastic import fit_lopez_pamies, read_uniaxial_csv
     stretch, stress = read_uniaxial_csv(args.csv)
-    fit = fit_lopez_pamies(stretch, stress)
+    try:
+        fit = fit_lopez_pamies(stretch, stress)
+    except ValueError as exc:
+        # The reader's errors name the file and line; the fit's (too few points, stress of the
+        # wrong sign, numbers the optimiser cannot start from) need the file too.
+        raise ValueError(f'{args.csv}: cannot fit: {exc}') from None
     mat = fit.material
     out = {
         'stretch': [float(v) for v in stretch],

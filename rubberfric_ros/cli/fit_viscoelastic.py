@@ -40,7 +40,13 @@ def run_viscoelastic(args) -> int:
     if starts is None or starts < 1:
         raise UsageError(f'--starts must be >= 1, got {starts!r}')
     data = read_dma_csv(args.csv)
-    fit = fit_payne(data.omega, data.strain_amplitude, data.storage, data.loss, starts=starts)
+    try:
+        fit = fit_payne(data.omega, data.strain_amplitude, data.storage, data.loss,
+                        starts=starts)
+    except ValueError as exc:
+        # As for the reader's errors: name the file (e.g. moduli of 1e300 Pa leave the
+        # optimiser no starting box, which numpy words as 'high - low < 0').
+        raise ValueError(f'{args.csv}: cannot fit: {exc}') from None
     result = fit.as_dict()
     if args.json:
         emit(result, True)

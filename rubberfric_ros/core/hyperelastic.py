@@ -256,6 +256,9 @@ def _from_theta(theta) -> LopezPamies:
 
 
 _UNITS = {'mpa': 1e6, 'kpa': 1e3, 'pa': 1.0}
+# More data rows than a uniaxial test gives: the fit's cost grows with the rows (about 2 s at
+# 10 000, minutes at a million), so a larger file is refused at once rather than fitted for ages.
+MAX_CSV_ROWS = 100_000
 
 
 def read_uniaxial_csv(path) -> tuple[np.ndarray, np.ndarray]:
@@ -270,9 +273,20 @@ def read_uniaxial_csv(path) -> tuple[np.ndarray, np.ndarray]:
     path = Path(path)
     scale = 1.0
     stretch, stress = [], []
-    with open(path, encoding='utf-8', newline='') as handle:
-        lines = [(n, line) for n, line in enumerate(handle, start=1)
-                 if line.strip() and not line.lstrip().startswith('#')]
+    lines = []
+    try:
+        # utf-8-sig: spreadsheet exports start with a byte-order mark, which would otherwise
+        # glue itself to the first cell (a '# comment' line then reads as data).
+        with open(path, encoding='utf-8-sig', newline='') as handle:
+            for n, line in enumerate(handle, start=1):
+                if line.strip() and not line.lstrip().startswith('#'):
+                    lines.append((n, line))
+                    if len(lines) > MAX_CSV_ROWS + 1:     # + 1: the header row
+                        raise ValueError(f'{path}: more than {MAX_CSV_ROWS} data rows; '
+                                         f'thin the data before fitting')
+    except UnicodeDecodeError:
+        # Binary or non-UTF-8 files: one line naming the file, like the DMA reader.
+        raise ValueError(f'{path}: not a UTF-8 text file') from None
     for index, (number, line) in enumerate(lines):
         where = f'{path}:{number}'
         try:

@@ -30,10 +30,13 @@ from rubberfric_ros.core.viscoelastic import PayneFSLS
 from scipy import optimize
 
 __all__ = ['DmaData', 'ViscoelasticFit', 'read_dma_csv', 'parse_dma_csv', 'fit_payne',
-           'PARAMETER_NAMES', 'MIN_ROWS']
+           'PARAMETER_NAMES', 'MIN_ROWS', 'MAX_ROWS']
 
 PARAMETER_NAMES = ('E0', 'E1', 'tau', 'alpha', 'c', 'm')
 MIN_ROWS = 6
+# More rows than a DMA sweep gives: the fit's cost grows with them (minutes at a million), so a
+# larger file is refused at once rather than fitted for ages.
+MAX_ROWS = 100_000
 _HEADER = ('strain_amplitude', 'storage_modulus_pa', 'loss_modulus_pa')
 _FREQUENCY_COLUMNS = {'frequency_hz': 2.0 * math.pi, 'angular_frequency_rad_s': 1.0}
 # bounds of (ln E0, ln E1, ln tau, alpha, ln c, m); c = 1e-8 is "no amplitude effect"
@@ -111,6 +114,9 @@ def parse_dma_csv(text: str, name: str = '<csv>') -> DmaData:
             raise ValueError(f'{name}:{number}: frequency, strain amplitude, storage and loss '
                              f'moduli must all be > 0, got {excerpt(line)}')
         rows.append(values)
+        if len(rows) > MAX_ROWS:
+            raise ValueError(f'{name}: more than {MAX_ROWS} data rows; thin the data before '
+                             f'fitting')
     if scale is None:
         raise ValueError(f'{name}: empty file (no header, no data)')
     if len(rows) < MIN_ROWS:
@@ -125,7 +131,8 @@ def read_dma_csv(path: Union[str, Path]) -> DmaData:
     """Read a DMA CSV file (frequency, strain amplitude, E' [Pa], E'' [Pa])."""
     path = Path(path)
     try:
-        text = path.read_text(encoding='utf-8')
+        # utf-8-sig: a spreadsheet export's byte-order mark would otherwise spoil the header.
+        text = path.read_text(encoding='utf-8-sig')
     except UnicodeDecodeError:
         raise ValueError(f'{path}: not a UTF-8 text file') from None
     return parse_dma_csv(text, str(path))
