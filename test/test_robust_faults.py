@@ -417,3 +417,18 @@ def test_bad_parameters_over_the_parameter_service():
         thread.join(timeout=5)
         context.try_shutdown()
         h.close()
+
+
+def test_sample_just_ahead_is_used_when_the_one_before_is_stale(harness):
+    """
+    Velocity at 10 Hz (0.0 s, 0.1 s), max_input_age 0.05 s, a wheel-speed cycle at 0.098 s.
+
+    The sample at 0.1 s is 2 ms ahead, inside the symmetric window; the one at 0.0 s is 98 ms
+    old. The cycle must use the fresh one (OK), not report STALE because an older sample
+    exists.
+    """
+    t0 = 300.0
+    for t in (t0, t0 + 0.1):
+        harness.send('vehicle_velocity', velocity(t))
+        harness.send('steering', steering(t))
+    assert cycle(harness, t0 + 0.098).status == OK

@@ -77,12 +77,10 @@ WHEEL_STEPS = (0.0, -0.43)
 # Velocity / steering stamp relative to the wheel stamp [s]: fresh ones, and stale ones (old,
 # or ahead of the wheel). None of them lands in another episode's fresh window (see the
 # module docstring): fresh windows are [-0.05, +0.005] s around each wheel stamp.
-FRESH_OFFSETS = (0.0, -0.01, -0.025)
+# 0.002: ahead of the wheel stamp but inside the symmetric max_input_age window, and the only
+# fresh sample (the one current at the stamp is a second old): it must be used.
+FRESH_OFFSETS = (0.0, -0.01, -0.025, 0.002)
 STALE_OFFSETS = (-0.2, -0.9, 0.3, 2.37)
-# Ahead of the wheel stamp by less than max_input_age: fresh by the contract's symmetric window,
-# but the node pairs a cycle with the sample latest *at* its stamp, so it may take an older
-# (stale) one instead. Either status is accepted (docs/robustness.md, known gaps).
-AHEAD_OFFSETS = (0.002,)
 
 
 def to_time(seconds: float, denormal: bool = False):
@@ -217,8 +215,7 @@ def make_joint_state(stamp, names, used, field: str, rest_len: int,
 # velocity before steering). One draw over the product keeps the example small.
 TIMINGS = [(shift, step, denormal, first) for shift in SHIFTS for step in WHEEL_STEPS
            for denormal in (False, True) for first in (False, True)]
-OFFSET_CHOICES = [(o, True) for o in FRESH_OFFSETS] * 2 + [(o, None) for o in AHEAD_OFFSETS] \
-    + [(o, False) for o in STALE_OFFSETS]
+OFFSET_CHOICES = [(o, True) for o in FRESH_OFFSETS] * 2 + [(o, False) for o in STALE_OFFSETS]
 VELOCITY_FIELDS = ('linear.x', 'linear.y', 'linear.z', 'angular.x', 'angular.y', 'angular.z')
 USED_VELOCITY_FIELDS = ('linear.x', 'linear.y', 'angular.z')
 VELOCITY_FIELD = st.sampled_from(VELOCITY_FIELDS + ('all', 'all'))
@@ -300,17 +297,11 @@ def expected_statuses(episode) -> set:
     """Return the statuses the contract allows for this episode's cycle."""
     if episode['wheel'][2]:
         return {INVALID}
-    return _statuses(episode, True) | _statuses(episode, False)
-
-
-def _statuses(episode, ahead_is_fresh: bool) -> set:
-    """Return the allowed statuses when AHEAD_OFFSETS count as fresh or not."""
     problems = set()
     for name, reason in (('vehicle_velocity', episode['velocity'][1]),
                          ('steering', episode['steering'][2])):
         offset = episode[f'{name}_offset']
-        fresh = offset is not None and (offset[1] or (offset[1] is None and ahead_is_fresh))
-        if not fresh:
+        if offset is None or not offset[1]:
             problems.add(STALE)
         elif reason:
             problems.add(INVALID)
