@@ -400,6 +400,41 @@ def test_a_sliding_pass_sets_the_level_the_model_saturates_at():
     assert later.friction.mu_estimate_variance > variance
 
 
+@pytest.mark.parametrize('refusal', ['stale', 'future', 'missing', 'invalid', 'unreadable'])
+def test_a_refused_cycle_reports_the_load_and_level_the_filters_hold(refusal):
+    config = EstimatorConfig(mu=1.0, mu_prior_std=0.5, **WORLD)
+    length = 0.15
+
+    def after_pass():
+        est = TireEstimator(config)
+        est.tread(1.0, sliding_profile(config, chord_load(length), length, 0.6))
+        return est
+    refused_by = {
+        'stale': lambda est: est.cycle(1.2, omega(19.0), forward(20.0, 1.0)),
+        'future': lambda est: est.cycle(1.2, omega(19.0), forward(20.0, 1.4)),
+        'missing': lambda est: est.cycle(1.2, omega(19.0), None),
+        'invalid': lambda est: est.cycle(1.2, math.nan, forward(20.0, 1.2)),
+        'unreadable': lambda est: est.invalid(1.2, 'bad message'),
+    }
+    refused = refused_by[refusal](after_pass())
+    ok = after_pass().cycle(1.2, omega(19.0), forward(20.0, 1.2))
+    assert refused.status != Status.OK and ok.status == Status.OK
+    assert refused.wrench is None and math.isnan(refused.friction.slip_ratio)
+    # The load of the pass (I2, written out in chord_load), not the normal_load parameter.
+    assert refused.friction.normal_load == pytest.approx(chord_load(length), rel=1e-9)
+    assert refused.friction.mu_estimate == pytest.approx(0.6, abs=0.02)
+    for name in ('normal_load', 'normal_load_variance', 'mu_estimate', 'mu_estimate_variance'):
+        assert getattr(refused.friction, name) == getattr(ok.friction, name), name
+    # Before any pass the fallback (the parameter, no variance); with no finite stamp too.
+    fresh = TireEstimator(config).cycle(1.2, omega(19.0), None)
+    assert fresh.friction.normal_load == config.normal_load
+    assert math.isnan(fresh.friction.normal_load_variance)
+    unstamped = after_pass().cycle(math.inf, omega(19.0), forward(20.0, 1.2))
+    assert unstamped.status == Status.INVALID_INPUT
+    assert unstamped.friction.normal_load == config.normal_load
+    assert math.isnan(unstamped.friction.mu_estimate)
+
+
 def test_heinrich_kluppel_fuses_the_adhesion_part():
     config = EstimatorConfig(load_source='parameter', sliding_friction='heinrich_kluppel',
                              mu_adhesion=1.0, mu_prior_std=0.5)

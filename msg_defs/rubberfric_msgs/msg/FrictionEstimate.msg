@@ -10,9 +10,11 @@
 #   STATUS_LOW_SPEED: slip, sliding velocity, hysteresis friction, flash temperature, load and
 #     friction level are filled; adhesion_fraction, mu_utilized and the force standard
 #     deviations are NaN (no brush-model force below min_speed).
-#   STATUS_STALE_INPUT, STATUS_INVALID_INPUT: nothing was computed: every field is NaN except
-#     normal_load (the normal_load parameter), strain_amplitude and the tread fields, and with
-#     mu_source parameter mu_estimate (and mu_peak with sliding_friction constant).
+#   STATUS_STALE_INPUT, STATUS_INVALID_INPUT: no model was run: every field is NaN except
+#     strain_amplitude, the tread fields, normal_load and mu_estimate with their variances
+#     (what the filters hold at the stamp, as on STATUS_OK; normal_load the parameter and
+#     mu_estimate NaN when the stamp itself is not finite), and mu_peak with sliding_friction
+#     constant and mu_source parameter.
 # On tread_friction (one message per tread pass): mu_tread and mu_tread_variance of this pass
 #   (NaN for STATUS_LOW_EXCITATION, no significant sliding part, and for STATUS_INVALID_INPUT,
 #   an unusable profile), normal_load the load it was inverted with, mu_estimate the fused level

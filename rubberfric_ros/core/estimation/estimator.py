@@ -545,7 +545,15 @@ class TireEstimator:
         return FrictionFields(**base)
 
     def _refuse(self, stamp: float, status: Status, reason: str) -> CycleResult:
-        fields_ = self._fields()
+        if math.isfinite(stamp):
+            # The load and level the filters hold at the stamp do not depend on the refused
+            # input: a consumer keeps seeing the estimate, not a jump to the parameter.
+            fz, fz_variance, _, _ = self.load_at(stamp)
+            level, level_variance = self.friction_at(stamp)
+            fields_ = self._fields(normal_load=fz, normal_load_variance=fz_variance,
+                                   mu_estimate=level, mu_estimate_variance=level_variance)
+        else:
+            fields_ = self._fields()
         # A tread pass reports the model fields of the latest cycle: after a refused cycle
         # those are unknown (NaN), not the values of the last cycle that computed.
         self._last = fields_
