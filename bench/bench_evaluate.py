@@ -21,7 +21,9 @@ Benchmark of offline re-estimation (``rubberfric evaluate``): real-time factor a
    over the wall time (and over the CPU time, which load on the machine disturbs less). In the
    same run: the same evaluation with the estimator's calls replaced by a stored result
    ("around": what this package adds to the core; "core %" the rest), and the messages decoded
-   with rosbags instead of the raw-CDR decoder.
+   with rosbags instead of the raw-CDR decoder; and with only the tire cycle replaced by a
+   stored result ("free cycle": channels, synchronisation, tread passes and everything around
+   them as in a real run), the most any speed-up of the cycle alone could give.
 2. Dask: the same eight bags on a LocalCluster of one and of two workers (127.0.0.1 only),
    each warmed up first; the speed-up is the ratio of the two wall times in this run.
 
@@ -106,6 +108,30 @@ def estimator_replaced():
             setattr(VehicleEstimator, name, method)
 
 
+@contextmanager
+def cycle_replaced():
+    """
+    Replace TireEstimator.cycle by a stored result while the block runs.
+
+    The channels (sync at the stamp, interpolation), the tread passes and everything around
+    the estimator still run: the time left is a bound that no faster cycle can beat. It is
+    slightly optimistic, as a pass then finds no cycle to compare its forces with.
+    """
+    from rubberfric_ros.core.estimation.estimator import TireEstimator
+    saved = TireEstimator.cycle
+    stored = {}
+
+    def cycle(self, stamp, wheel_speed, velocity, steering=None):
+        if 'result' not in stored:
+            stored['result'] = saved(self, stamp, wheel_speed, velocity, steering)
+        return stored['result']
+    TireEstimator.cycle = cycle
+    try:
+        yield
+    finally:
+        TireEstimator.cycle = saved
+
+
 def rosbags_decoding(bag: Path) -> tuple[float, float]:
     """Return CPU s to decode the bag's messages with rosbags and with the raw-CDR decoder."""
     from rosbags.rosbag2 import Reader
@@ -138,21 +164,27 @@ def real_time(bags: list[Path], repeat: int) -> None:
     """Print the real-time factor per bag (best of ``repeat``) and the cost breakdown."""
     print(f'== real-time factor, local engine, one core ({load()})')
     print(f'{"bag":<26}{"data [s]":>9}{"cycles":>8}{"wall [s]":>10}{"x real":>8}'
-          f'{"CPU [s]":>9}{"x real":>8}{"around [s]":>11}{"x real":>8}{"core %":>8}')
-    total_data = total_wall = total_cpu = 0.0
+          f'{"CPU [s]":>9}{"x real":>8}{"around [s]":>11}{"x real":>8}{"core %":>8}'
+          f'{"free cycle [s]":>15}{"x real":>8}')
+    total_data = total_wall = total_cpu = total_free = 0.0
     for bag in bags:
         best = min((evaluate(bag) for _ in range(repeat)), key=lambda r: r[0])
         wall, cpu, run = best
         with estimator_replaced():
             around = min(evaluate(bag)[1] for _ in range(repeat))
+        with cycle_replaced():
+            free = min(evaluate(bag)[1] for _ in range(repeat))
+        total_free += free
         total_data += run.duration
         total_wall += wall
         total_cpu += cpu
         print(f'{bag.name:<26}{run.duration:>9.1f}{run.cycles:>8}{wall:>10.3f}'
               f'{run.duration / wall:>8.1f}{cpu:>9.3f}{run.duration / cpu:>8.1f}'
-              f'{around:>11.3f}{run.duration / around:>8.1f}{100 * (1 - around / cpu):>8.0f}')
+              f'{around:>11.3f}{run.duration / around:>8.1f}{100 * (1 - around / cpu):>8.0f}'
+              f'{free:>15.3f}{run.duration / free:>8.1f}')
     print(f'{"all":<26}{total_data:>9.1f}{"":>8}{total_wall:>10.3f}'
-          f'{total_data / total_wall:>8.1f}{total_cpu:>9.3f}{total_data / total_cpu:>8.1f}')
+          f'{total_data / total_wall:>8.1f}{total_cpu:>9.3f}{total_data / total_cpu:>8.1f}'
+          f'{"":>27}{total_free:>15.3f}{total_data / total_free:>8.1f}')
     slow, fast = rosbags_decoding(bags[0])
     print(f'decoding every message of {bags[0].name}: rosbags {slow * 1e3:.1f} ms, '
           f'raw CDR {fast * 1e3:.1f} ms ({slow / fast:.1f}x)')
