@@ -46,6 +46,7 @@ Discovery stays on this machine (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST) in a d
 from __future__ import annotations
 
 import argparse
+import array
 import json
 import os
 from pathlib import Path
@@ -125,15 +126,17 @@ def run_collector(topics: list[str], out: str, stop: str, ready: str) -> int:
     from rubberfric_msgs.msg import FrictionEstimate
     rclpy.init()
     node = rclpy.create_node('collector', namespace='/bench')
-    records: dict[str, list] = {topic: [] for topic in topics}
+    # Flat int64 arrays, not lists of tuples: a million tracked tuples would make the
+    # collector's own garbage collections (tens of ms late in a run) show up as latency.
+    records = {topic: array.array('q') for topic in topics}
     subs = []
     unpack = struct.Struct('<iII').unpack_from
     for topic in topics:
-        def callback(data: bytes, rows=records[topic]) -> None:
+        def callback(data: bytes, rows=records[topic].extend) -> None:
             # Raw CDR: 4 bytes encapsulation, header.stamp (int32, uint32), frame_id (uint32
             # length with its NUL, then the bytes), then the uint8 status.
             sec, nanosec, length = unpack(data, 4)
-            rows.append((sec * NS + nanosec, time.time_ns(), data[16 + length]))
+            rows((sec * NS + nanosec, time.time_ns(), data[16 + length]))
         subs.append(node.create_subscription(FrictionEstimate, topic, callback, COLLECT_QOS,
                                              raw=True))
     # The collector is not under test: the events executor keeps its CPU off the nodes'.
@@ -154,7 +157,9 @@ def run_collector(topics: list[str], out: str, stop: str, ready: str) -> int:
     end = time.monotonic() + 1.0
     while time.monotonic() < end:
         executor.spin_once(timeout_sec=0.01)
-    Path(out).write_text(json.dumps(records))
+    Path(out).write_text(json.dumps({topic: [rows[k:k + 3].tolist()
+                                             for k in range(0, len(rows), 3)]
+                                     for topic, rows in records.items()}))
     executor.shutdown()
     node.destroy_node()
     rclpy.shutdown()
@@ -189,6 +194,14 @@ def ready_times(sent: list[int], velocity_sent: list[int]) -> dict:
     inside = at < velocity.size
     ready = np.maximum(stamps[inside], velocity[at[inside]])
     return dict(zip(stamps[inside].tolist(), ready.tolist()))
+
+
+def steal_seconds() -> float:
+    """Return the CPU time [s] the hypervisor took from this machine since boot (/proc/stat)."""
+    with open('/proc/stat') as stat:
+        fields = stat.readline().split()
+    # cpu user nice system idle iowait irq softirq steal ...: clock ticks of all CPUs.
+    return int(fields[8]) / os.sysconf('SC_CLK_TCK') if len(fields) > 8 else 0.0
 
 
 def latency(sent: list[int], rows: list, ready: dict | None = None) -> dict:
@@ -290,6 +303,7 @@ def run_phase(phase: str, seconds: float, rate: float, executor: str,
         cpu_start = {name: cpu_seconds(procs[name].pid) for name in procs}
         cpu_start['driver'] = cpu_seconds(os.getpid())
         load_start = os.getloadavg()
+        steal_start = steal_seconds()
         start = time.perf_counter()
         for k in range(count):
             target = start + k * period
@@ -309,10 +323,20 @@ def run_phase(phase: str, seconds: float, rate: float, executor: str,
             wheel.publish(msg)
             sent.append(now)
         duration = time.perf_counter() - start
+        # One sample after the last wheel speed, so that the last cycles are complete too
+        # instead of waiting for the node's flush timer.
+        now = time.time_ns()
+        for stamp in stamps[1:]:
+            stamp.sec, stamp.nanosec = divmod(now, NS)
+        velocity.publish(twist)
+        velocity_sent.append(now)
+        if four:
+            steering.publish(steer)
         time.sleep(1.0)
         cpu = {name: cpu_seconds(procs[name].pid) - cpu_start[name] for name in procs}
         cpu['driver'] = cpu_seconds(os.getpid()) - cpu_start['driver']
         load_end = os.getloadavg()
+        steal = steal_seconds() - steal_start
         stop.touch()
         procs['collector'].wait(timeout=120)
         records = json.loads(out.read_text())
@@ -331,7 +355,12 @@ def run_phase(phase: str, seconds: float, rate: float, executor: str,
     # Without the wait a cycle goes out with what has arrived: it is complete at its stamp.
     waits = not any(e.replace(' ', '') in ('sync_wait:=0', 'sync_wait:=0.0') for e in extra)
     ready = ready_times(sent, velocity_sent) if waits else None
+    # The wait for the velocity sample alone: a floor of the latency at the stamp that no
+    # speed of the node changes.
+    wait_p99 = float(np.percentile([ready[t] - t for t in ready], 99)) * 1e-6 if ready else 0.0
     result = {'phase': phase, 'sent': len(sent), 'duration': duration, 'qos': qos_name,
+              'wait_p99': wait_p99, 'steal': steal,
+              'cores': sum(cpu.values()) / duration / os.cpu_count(),
               'executor': executor, 'relay_executor': relay_executor, 'extra': extra,
               'load_start': load_start, 'load_end': load_end,
               'cpu_us': {name: cpu[name] / len(sent) * 1e6 for name in cpu},
@@ -376,6 +405,13 @@ def report(result: dict) -> bool:
           f'{result["relay"]["lost"]}; estimator statuses {statuses} (0 = OK)')
     print(f'(the benchmark\'s own processes: collector {cpu["collector"]:.0f} us, driver '
           f'{cpu["driver"]:.0f} us per wheel-speed message)')
+    print(f'machine: the four processes used {100 * result["cores"]:.0f} % of the '
+          f'{os.cpu_count()} CPUs; the hypervisor took {result["steal"]:.2f} s of CPU during '
+          f'the run')
+    if result['wait_p99'] > 0.0:
+        print(f'wait for the velocity sample after the stamp alone: p99 '
+              f'{result["wait_p99"]:.3f} ms, {result["wait_p99"] / result["relay"]["p99"]:.2f}'
+              f' x the relay\'s p99 before any processing')
     met = True
     for key, goal in GOALS[phase].items():
         ok = ratios[key] <= goal
