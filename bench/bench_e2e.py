@@ -411,7 +411,7 @@ def report(result: dict) -> bool:
     if result['wait_p99'] > 0.0:
         print(f'wait for the velocity sample after the stamp alone: p99 '
               f'{result["wait_p99"]:.3f} ms, {result["wait_p99"] / result["relay"]["p99"]:.2f}'
-              f' x the relay\'s p99 before any processing')
+              ' x the p99 of the relay, before any processing')
     met = True
     for key, goal in GOALS[phase].items():
         ok = ratios[key] <= goal
