@@ -23,7 +23,8 @@ import pytest
 from rubberfric_ros.core.estimation.estimator import (EstimatorConfig, Status, SteeringSample,
                                                       TireEstimator, TreadProfile,
                                                       VelocitySample)
-from rubberfric_ros.core.estimation.vehicle import tire_parameters, TireChannel, VehicleEstimator
+from rubberfric_ros.core.estimation.vehicle import (in_stamp_order, tire_parameters, TireChannel,
+                                                    TireCycle, VehicleEstimator)
 
 FRONT = EstimatorConfig(wheel_joint='wheel_fl', steering_joint='steer_fl', wheel_x=1.2,
                         wheel_y=0.8, effective_radius=0.4)
@@ -73,6 +74,68 @@ def test_the_vehicle_gives_shared_velocity_to_every_tire_and_steering_to_one():
     assert abs(rear.result.friction.slip_angle) < 1e-12
     with pytest.raises(KeyError):
         vehicle.steering('rr', SteeringSample(1.0, 0.0))
+
+
+REAR_RIGHT = EstimatorConfig(wheel_joint='wheel_rr', wheel_x=-1.4, wheel_y=-0.8,
+                             effective_radius=0.4)
+FRONT_RIGHT = EstimatorConfig(wheel_joint='wheel_fr', steering_joint='steer_fr', wheel_x=1.2,
+                              wheel_y=-0.8, effective_radius=0.4)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.lists(st.integers(1, 9), min_size=0, max_size=12), min_size=4, max_size=4))
+def test_cycles_a_sample_completes_come_in_stamp_order_across_tires(offsets):
+    # Each tire's wheel speeds at its own stamps (ms after 1.0 s) between two velocity samples.
+    configs = {'fl': FRONT, 'fr': FRONT_RIGHT, 'rl': REAR, 'rr': REAR_RIGHT}
+    vehicle = VehicleEstimator(configs)
+    alone = {name: TireChannel(config, name) for name, config in configs.items()}
+    for target in [vehicle] + list(alone.values()):
+        target.velocity(VelocitySample(1.0, 15.0, 0.0, 0.0))
+    for name, stamps in zip(configs, offsets):
+        for k, ms in enumerate(sorted(stamps)):
+            stamp = 1.0 + ms * 1e-3
+            assert vehicle.wheel_speed(name, (name, k), stamp, 37.5) == []
+            assert alone[name].wheel_speed((name, k), stamp, 37.5) == []
+    steering = [(name, SteeringSample(1.01, 0.02)) for name in ('fl', 'fr')]
+    # The rear tires complete on the velocity sample, the steered front ones on the steering.
+    done = vehicle.velocity(VelocitySample(1.01, 15.0, 0.0, 0.0))
+    done += vehicle.steering_message(steering)
+    for channel in alone.values():
+        channel.velocity(VelocitySample(1.01, 15.0, 0.0, 0.0))
+    expected = {name: alone[name].steering(SteeringSample(1.01, 0.02))
+                if configs[name].steering_joint else [] for name in configs}
+    rear = [c for c in done if c.tire in ('rl', 'rr')]
+    front = [c for c in done if c.tire in ('fl', 'fr')]
+    assert done == rear + front
+    for batch in (rear, front):
+        stamps = [c.result.stamp for c in batch]
+        assert stamps == sorted(stamps)
+    for name in configs:
+        mine = [c for c in done if c.tire == name]
+        if name in ('rl', 'rr'):
+            # Completed by the velocity sample in the separate channel too.
+            assert [c.tag for c in mine] == [(name, k) for k in range(len(offsets[
+                list(configs).index(name)]))]
+        else:
+            assert [c.tag for c in mine] == [c.tag for c in expected[name]]
+            assert [c.result for c in mine] == [c.result for c in expected[name]]
+
+
+def test_merging_keeps_each_tires_order_even_with_unordered_or_nan_stamps():
+    result = TireEstimator(FRONT).invalid
+
+    def batch(tire, stamps):
+        return [TireCycle(tire, (tire, k), result(stamp, 'x')) for k, stamp in enumerate(stamps)]
+    a = batch('a', [0.001, math.nan, 0.003, 0.002])
+    b = batch('b', [0.0015, 0.0025, 0.0025])
+    merged = in_stamp_order([a, b, []])
+    assert [c.tag for c in merged if c.tire == 'a'] == [c.tag for c in a]
+    assert [c.tag for c in merged if c.tire == 'b'] == [c.tag for c in b]
+    # By each tire's running latest stamp: a0 and a1 (NaN: still 1 ms), b0 (1.5 ms), b1 and
+    # b2 (2.5 ms), a2 and a3 (3 ms: 2 ms is behind a2, so a3 keeps its place after it).
+    assert [c.tag for c in merged] == [('a', 0), ('a', 1), ('b', 0), ('b', 1), ('b', 2),
+                                       ('a', 2), ('a', 3)]
+    assert in_stamp_order([]) == [] and in_stamp_order([a]) is a
 
 
 def test_a_bad_config_names_its_tire():

@@ -636,11 +636,13 @@ def _run(reader, bag, label, name, setup, vehicle, tires, configs, velocity, cyc
             if not checked['steering']:
                 _check_joints(label, msg, steering, STEERING, 'steering_joint')
                 checked['steering'] = True
+            samples = []
             for tire_name, joint in steering:
                 sample, rejection = read_steering(msg, joint)
                 if rejection is not None:
                     reject(tire_name, rejection)
-                cycles.extend(vehicle.steering(tire_name, sample))
+                samples.append((tire_name, sample))
+            cycles.extend(vehicle.steering_message(samples))
         elif kind == 'tread':
             stamp_ns = _stamp_ns(msg.header)
             result = vehicle.tread(tire, stamp_seconds(msg.header.stamp), read_tread(msg))

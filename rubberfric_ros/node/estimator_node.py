@@ -578,6 +578,7 @@ class EstimatorNode(LifecycleNode):
             return
         self._last_input = now = time.monotonic()
         self._activity.note('steering', now)
+        samples = []
         for tire in self._tires:
             joint = tire.config.steering_joint
             if not joint:
@@ -585,7 +586,8 @@ class EstimatorNode(LifecycleNode):
             sample, rejection = read_steering(msg, joint)
             if rejection is not None:
                 tire.counters.reject(rejection.key, rejection.text)
-            self._publish_cycles(self._vehicle.steering(tire.name, sample))
+            samples.append((tire.name, sample))
+        self._publish_cycles(self._vehicle.steering_message(samples))
 
     def _on_tread(self, tire: _Tire, msg: TreadDeformation) -> None:
         if not self._active:

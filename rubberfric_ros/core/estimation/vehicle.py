@@ -58,7 +58,8 @@ from rubberfric_ros.core.estimation.estimator import (_built, CycleResult, Estim
 from rubberfric_ros.core.estimation.params import PARAMETERS_BY_NAME
 from rubberfric_ros.core.estimation.sync import LatestSampleSync, Sample
 
-__all__ = ['TireCycle', 'TirePass', 'TireChannel', 'VehicleEstimator', 'tire_parameters']
+__all__ = ['TireCycle', 'TirePass', 'TireChannel', 'VehicleEstimator', 'in_stamp_order',
+           'tire_parameters']
 
 _VELOCITY = 'vehicle_velocity'
 _STEERING = 'steering'
@@ -431,6 +432,34 @@ def _extrapolate(previous: Optional[Sample], last: Sample, stamp: float, max_age
     return SteeringSample(b.stamp, _blend(b.angle, a.angle, w, b.angle))
 
 
+def in_stamp_order(batches: Sequence[list[TireCycle]]) -> list[TireCycle]:
+    """
+    Merge the cycles of several tires, each batch in its tire's order, by stamp.
+
+    Each tire's own order is kept (a cycle with a non-finite stamp stays where its tire had
+    it); among tires, the older stamp comes first and equal stamps keep the tires' order.
+    """
+    batches = [batch for batch in batches if batch]
+    if len(batches) < 2:
+        return batches[0] if batches else []
+    keyed = []
+    for rank, batch in enumerate(batches):
+        latest = -math.inf
+        for position, cycle in enumerate(batch):
+            stamp = cycle.result.stamp
+            if stamp > latest:
+                latest = stamp
+            # A running maximum: never decreasing along a tire's batch, so sorting on it
+            # keeps that batch's order whatever its stamps (NaN compares false above).
+            keyed.append((latest, rank, position, cycle))
+    keyed.sort(key=_merge_key)
+    return [entry[3] for entry in keyed]
+
+
+def _merge_key(entry: tuple) -> tuple:
+    return entry[0], entry[1], entry[2]
+
+
 class VehicleEstimator:
     """
     The channels of several tires; shared inputs go to each, per-tire inputs to one.
@@ -467,15 +496,21 @@ class VehicleEstimator:
         return tuple(self.channels)
 
     def velocity(self, sample: VelocitySample) -> list[TireCycle]:
-        """Give the body velocity to every tire; return the cycles it completed."""
-        out: list[TireCycle] = []
-        for channel in self.channels.values():
-            out.extend(channel.velocity(sample))
-        return out
+        """
+        Give the body velocity to every tire; return the cycles it completed.
+
+        In stamp order across the tires (see :func:`in_stamp_order`): one velocity sample
+        can complete some ten cycles of each tire, and the oldest of them have waited longest.
+        """
+        return in_stamp_order([channel.velocity(sample) for channel in self.channels.values()])
 
     def steering(self, tire: str, sample: SteeringSample) -> list[TireCycle]:
         """Give ``tire`` its road-wheel angle; return the cycles it completed."""
         return self.channels[tire].steering(sample)
+
+    def steering_message(self, samples: Sequence[tuple[str, SteeringSample]]) -> list[TireCycle]:
+        """Give each (tire, angle) of one steering message; return the cycles, in stamp order."""
+        return in_stamp_order([self.channels[tire].steering(sample) for tire, sample in samples])
 
     def wheel_speed(self, tire: str, tag: Any, stamp: float, wheel_speed: float,
                     reason: str = '') -> list[TireCycle]:
@@ -487,11 +522,8 @@ class VehicleEstimator:
         return self.channels[tire].tread(stamp, profile)
 
     def flush(self) -> list[TireCycle]:
-        """Complete every waiting cycle of every tire."""
-        out: list[TireCycle] = []
-        for channel in self.channels.values():
-            out.extend(channel.flush())
-        return out
+        """Complete every waiting cycle of every tire; return them in stamp order."""
+        return in_stamp_order([channel.flush() for channel in self.channels.values()])
 
     def reset(self) -> None:
         """Return every tire's load and friction filters to their priors."""
