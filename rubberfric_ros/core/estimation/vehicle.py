@@ -24,7 +24,8 @@ bag in stamp order. Both therefore run one code path.
 
 A call returns the cycles it completed, and those need not include the cycle it was given: a
 cycle may wait for the input samples it is evaluated with, so a velocity sample can complete
-earlier wheel-speed cycles. Each cycle is returned exactly once, in stamp order per tire, with
+earlier wheel-speed cycles. Each cycle is returned exactly once, in stamp order per tire (and
+the cycles of several tires that one call completes merged by stamp), with
 the opaque ``tag`` its wheel-speed call carried (the node passes the message's header stamp,
 so outputs carry the input stamp unchanged).
 
