@@ -47,6 +47,7 @@ from __future__ import annotations
 from collections import Counter, deque
 from dataclasses import dataclass, fields, replace
 import math
+from operator import itemgetter
 import re
 from typing import Any, Mapping, Optional, Sequence
 
@@ -453,12 +454,9 @@ def in_stamp_order(batches: Sequence[list[TireCycle]]) -> list[TireCycle]:
             # A running maximum: never decreasing along a tire's batch, so sorting on it
             # keeps that batch's order whatever its stamps (NaN compares false above).
             keyed.append((latest, rank, position, cycle))
-    keyed.sort(key=_merge_key)
+    # (latest, rank, position) is unique, so the cycles themselves are never compared.
+    keyed.sort(key=itemgetter(0, 1, 2))
     return [entry[3] for entry in keyed]
-
-
-def _merge_key(entry: tuple) -> tuple:
-    return entry[0], entry[1], entry[2]
 
 
 class VehicleEstimator:
