@@ -28,7 +28,7 @@ from builtin_interfaces.msg import Time
 from geometry_msgs.msg import TwistStamped
 from lifecycle_msgs.msg import State, Transition
 from lifecycle_msgs.srv import ChangeState, GetAvailableTransitions, GetState
-from node_helpers import Captured
+from node_helpers import answered, Captured
 import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
@@ -237,17 +237,21 @@ def test_the_command_with_autostart_false_runs_once_a_manager_activates_it():
     change = node.create_client(ChangeState, 'estimator/change_state')
     get = node.create_client(GetState, 'estimator/get_state')
 
-    def call(client, request):
-        future = client.call_async(request)
-        executor.spin_until_future_complete(future, timeout_sec=TIMEOUT)
-        assert future.done(), client.srv_name
-        return future.result()
-    try:
+    def state() -> int:
+        assert get.wait_for_service(timeout_sec=TIMEOUT), proc.poll()
+        return answered(executor, lambda: get.call_async(GetState.Request()),
+                        get.srv_name).current_state.id
+
+    def change_to(transition: int, goal: int) -> None:
         assert change.wait_for_service(timeout_sec=TIMEOUT), proc.poll()
-        assert call(get, GetState.Request()).current_state.id == \
-            State.PRIMARY_STATE_UNCONFIGURED
-        for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
-            assert call(change, ChangeState.Request(transition=Transition(id=transition))).success
+        request = ChangeState.Request(transition=Transition(id=transition))
+        response = answered(executor, lambda: change.call_async(request), change.srv_name,
+                            settled=lambda: state() == goal)
+        assert response is None or response.success, transition
+    try:
+        assert state() == State.PRIMARY_STATE_UNCONFIGURED
+        change_to(Transition.TRANSITION_CONFIGURE, State.PRIMARY_STATE_INACTIVE)
+        change_to(Transition.TRANSITION_ACTIVATE, State.PRIMARY_STATE_ACTIVE)
         deadline = time.monotonic() + TIMEOUT
         while not (wheel.get_subscription_count() and node.count_publishers('friction')):
             assert time.monotonic() < deadline, 'the configured topics never appeared'

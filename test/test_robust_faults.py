@@ -37,6 +37,7 @@ import time
 
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import TwistStamped
+from node_helpers import answered
 import pytest
 import rclpy
 import rclpy.executors
@@ -433,13 +434,15 @@ def test_bad_parameters_over_the_parameter_service():
         cases = [('normal_load', -1.0), ('mu', math.nan), ('sliding_friction', 'magic'),
                  ('max_input_age', 99.0), ('input_qos', 'reliable')]
         for name, value in cases:
-            future = client.set_parameters([Parameter(name, value=value)])
-            executor.spin_until_future_complete(future, timeout_sec=10.0)
-            (result,) = future.result().results
+            response = answered(executor,
+                                lambda: client.set_parameters([Parameter(name, value=value)]),
+                                'set_parameters')
+            (result,) = response.results
             assert not result.successful and result.reason, (name, value)
-        future = client.get_parameters(['normal_load', 'mu', 'sliding_friction'])
-        executor.spin_until_future_complete(future, timeout_sec=10.0)
-        values = [v.double_value or v.string_value for v in future.result().values]
+        response = answered(
+            executor, lambda: client.get_parameters(['normal_load', 'mu', 'sliding_friction']),
+            'get_parameters')
+        values = [v.double_value or v.string_value for v in response.values]
         assert values == [1962.0, 1.241, 'constant']
     finally:
         stop.set()
