@@ -286,6 +286,25 @@ def test_tread_pass_sets_mu_tread_for_later_cycles():
     assert flat.status == Status.LOW_EXCITATION and math.isnan(flat.friction.mu_tread)
 
 
+def test_a_pass_reporting_a_patch_longer_than_the_tire_is_refused():
+    """A contact length of the tire's diameter or more is corrupt: no force, no level update."""
+    est = TireEstimator(EstimatorConfig(load_source='parameter', unloaded_radius=0.3))
+    twin = TireEstimator(EstimatorConfig(load_source='parameter', unloaded_radius=0.3))
+    xi = np.linspace(0.0, 0.1, 101)
+    material = est.config.material()
+    pressure = 4.0 * (1.5 * 1962.0 / (0.16 * 0.1)) * (xi / 0.1) * (1.0 - xi / 0.1)
+    lon = 0.008 * material.shear_strain(0.9 * pressure)
+    # The same samples said to lie on a 0.6 m (= 2 R) patch: on its word, a tiny mu.
+    bad = est.tread(3.0, TreadProfile(0.6, 0.0, 0.001, lon, np.zeros(0), 1e-12))
+    assert bad.status == Status.INVALID_INPUT and bad.wrench is None
+    assert 'diameter' in bad.reason and math.isnan(bad.friction.mu_tread)
+    later = est.cycle(3.01, omega(20.0), forward())
+    assert later.friction.mu_estimate == twin.cycle(3.01, omega(20.0), forward()).friction \
+        .mu_estimate
+    good = est.tread(3.1, TreadProfile(0.1, 0.0, 0.001, lon, np.zeros(0), 1e-12))
+    assert good.status == Status.OK and good.friction.mu_tread == pytest.approx(0.9)
+
+
 def test_tread_pass_after_a_refused_cycle_does_not_repeat_old_model_fields():
     """A stale cycle clears the model fields that the next tread pass reports."""
     est = TireEstimator(EstimatorConfig())

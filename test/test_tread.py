@@ -16,6 +16,7 @@
 
 import math
 
+from hypothesis import given, settings, strategies as st
 import numpy as np
 import pytest
 
@@ -167,6 +168,44 @@ def test_invalid_profiles_have_reasons(kwargs, words):
     result = analyse_profile(FILLED, profile, L0, W, FZ, L)
     assert result.status == TreadStatus.INVALID_INPUT
     assert result.fx is None and words in result.reason
+
+
+def test_a_contact_length_of_the_tires_diameter_or_more_is_invalid():
+    """A chord of the tire is shorter than its diameter; a longer one is a corrupt length."""
+    profile, _ = brush_profile(FILLED, 0.05, 0.0)
+    diameter = 2.0 * 0.4064
+    for length in (diameter, 1e100):
+        long = TreadProfile(length, 0.0, profile.x_increment, profile.longitudinal,
+                            profile.lateral, 0.0)
+        result = analyse_profile(FILLED, long, L0, W, FZ, L, longest=diameter)
+        assert result.status == TreadStatus.INVALID_INPUT and result.fx is None
+        assert 'diameter' in result.reason and math.isnan(result.mu)
+    # Without the bound the same 1e100 m is taken at its word (a profile on a vast patch).
+    assert analyse_profile(FILLED, long, L0, W, FZ, L).status != TreadStatus.INVALID_INPUT
+    just_below = TreadProfile(diameter * (1.0 - 1e-9), 0.0, profile.x_increment,
+                              profile.longitudinal, profile.lateral, 0.0)
+    assert analyse_profile(FILLED, just_below, L0, W, FZ, L, longest=diameter).status != \
+        TreadStatus.INVALID_INPUT
+
+
+@settings(max_examples=60, deadline=None)
+@given(exponent=st.floats(-250.0, 2.0))
+def test_mu_does_not_depend_on_the_unit_of_length(exponent):
+    """
+    Patch, spacing and load scaled by s leave the pressure, the strains and so mu unchanged.
+
+    The fit once formed squared positions, which underflowed for patches under ~1e-160 m into
+    a singular system (an exception, not a result); it must give mu at any scale.
+    """
+    s = 10.0 ** exponent
+    profile, _ = brush_profile(FILLED, 0.05, 0.02)
+    scaled = TreadProfile(L * s, 0.0, profile.x_increment * s, profile.longitudinal,
+                          profile.lateral, profile.variance)
+    reference = analyse_profile(FILLED, profile, L0, W, FZ, L)
+    result = analyse_profile(FILLED, scaled, L0, W, FZ * s, L * s)
+    assert result.status == TreadStatus.OK
+    assert result.mu == pytest.approx(reference.mu, rel=1e-9)
+    assert result.breakaway == pytest.approx(reference.breakaway * s, rel=1e-9)
 
 
 def test_overflowing_deformation_is_invalid():

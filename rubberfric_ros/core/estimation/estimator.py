@@ -815,7 +815,8 @@ class TireEstimator:
         else:
             fz, fz_variance, length, _ = self.load_at(stamp)
         result = analyse_profile(self._material, profile, c.tread_thickness, c.contact_width,
-                                 fz, length, c.pressure_exponent, self._noise_correlation())
+                                 fz, length, c.pressure_exponent, self._noise_correlation(),
+                                 2.0 * c.unloaded_radius)
         wrench = None
         if result.status != TreadStatus.INVALID_INPUT:
             wrench = Wrench(float(result.fx), float(result.fy), fz, float(result.mz))
@@ -924,7 +925,9 @@ class TireEstimator:
         state = self._load.state
         if state is not None and fz > 0.0:
             # mu = stress / pressure, pressure ~ Fz: the pass's load error enters in ratio.
-            variance += (result.mu * result.mu) * state.variance / (fz * fz)
+            # (The ratio first: fz * fz underflows to 0 for a load of 1e-160 N.)
+            ratio = result.mu / fz
+            variance += ratio * ratio * state.variance
         # A pressure-shape error of a fraction of p0 biases mu by that times the leverage.
         leverage = result.pressure_leverage if math.isfinite(result.pressure_leverage) else 1.0
         variance += (c.mu_model_error * result.mu * leverage) ** 2

@@ -141,8 +141,14 @@ class ProfileResult:
     pressure_leverage: float = math.nan
 
 
-def validate_profile(profile: TreadProfile, default_length: float) -> Optional[str]:
-    """Return why ``profile`` cannot be used (None when it can); lengths in [m]."""
+def validate_profile(profile: TreadProfile, default_length: float,
+                     longest: float = math.inf) -> Optional[str]:
+    """
+    Return why ``profile`` cannot be used (None when it can); lengths in [m].
+
+    ``longest`` [m] bounds the reported ``contact_length`` from above: a patch is a chord of
+    the tire, so a length of its diameter or more is a corrupt measurement, not a patch.
+    """
     lon = np.asarray(profile.longitudinal, dtype=float)
     lat = np.asarray(profile.lateral, dtype=float)
     scalars = {'contact_length': profile.contact_length, 'x_start': profile.x_start,
@@ -164,6 +170,9 @@ def validate_profile(profile: TreadProfile, default_length: float) -> Optional[s
         return f'contact_length must be >= 0 m (0 = unknown), got {profile.contact_length!r}'
     if profile.variance < 0.0:
         return f'variance must be >= 0 m^2 (0 = unknown), got {profile.variance!r}'
+    if profile.contact_length >= longest:
+        return (f"contact_length {profile.contact_length:g} m is not shorter than the tire's "
+                f'diameter {longest:g} m')
     length = profile.contact_length if profile.contact_length > 0.0 else default_length
     last = profile.x_start + (lon.size - 1) * profile.x_increment
     # Samples past the trailing edge (beyond rounding) mean the length or spacing is wrong.
@@ -179,7 +188,8 @@ def _trapezoid(y: np.ndarray, dx: float) -> float:
 def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickness: float,
                     width: float, normal_load: float, default_length: float,
                     pressure_exponent: float = PARABOLA,
-                    noise_correlation: Optional[float] = None) -> ProfileResult:
+                    noise_correlation: Optional[float] = None,
+                    longest: float = math.inf) -> ProfileResult:
     """
     Return the forces and friction estimate of one profile.
 
@@ -187,9 +197,10 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     is the patch length used when the profile's ``contact_length`` is 0 (unknown);
     ``pressure_exponent`` n [-] of the pressure p = p0 (1 - |2u - 1|^n) (I1);
     ``noise_correlation`` the lag-1 correlation rho [-] of the sample noise along the profile
-    (AR(1)), or None to estimate it from this profile's residuals (I7).
+    (AR(1)), or None to estimate it from this profile's residuals (I7); ``longest`` [m] the
+    tire's diameter, which a reported contact length must stay below.
     """
-    reason = validate_profile(profile, default_length)
+    reason = validate_profile(profile, default_length, longest)
     length = profile.contact_length if profile.contact_length > 0.0 else default_length
     if reason is not None:
         return ProfileResult(TreadStatus.INVALID_INPUT, None, None, None, math.nan, math.nan,
@@ -465,6 +476,11 @@ def _sliding_fit(material: ShearMaterial, xi: np.ndarray, gx: np.ndarray, gy: np
     ys = (tau_x[idx] / tangent, tau_y[idx] / tangent)
     pp = pp0 / tangent
     rho = 0.0 if noise_correlation is None else float(noise_correlation)
+    # The fits see positions in units of the last one: the slopes of sliding (mu) and the
+    # residuals do not depend on that unit, and a patch reported in, say, 1e-200 m no longer
+    # underflows the normal equations into a singular system.
+    at = xs
+    xs = at / at[-1]
     fit = _two_regime_fit(xs, ya, ys, pp, rho, sigma_g2)
     k, significant, why = _choose_breakpoint(fit, known_noise, axes, n, dof, ya, sigma_g2)
     if noise_correlation is None:
@@ -499,7 +515,7 @@ def _sliding_fit(material: ShearMaterial, xi: np.ndarray, gx: np.ndarray, gy: np
                 rho, moments)
     if not (math.isfinite(mu) and math.isfinite(var)):
         return math.nan, math.nan, math.nan, 0, 'sliding fit not finite', rho, moments
-    return mu, var, float(xs[k]), count, '', rho, moments
+    return mu, var, float(at[k]), count, '', rho, moments
 
 
 def _choose_breakpoint(fit: _Fit, known_noise: bool, axes: int, n: int, dof: int,
