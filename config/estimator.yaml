@@ -91,6 +91,10 @@
     contact_length_std: 0.001
     # relative standard deviation of the load law (vertical stiffness, flat-patch chord), added to normal_load_variance [-]; range [0, 1]
     load_model_error: 0.02
+    # innovation gate of the load: a pass whose contact length gives a load further than this many standard deviations (filter, pass and load law together) from the filtered load is rejected [-]; range [1, 100]
+    load_gate: 5.0
+    # consecutive rejected passes that agree with each other and re-initialise the static load (a real change, such as payload) [-]; range [1, 100]
+    load_reinit_count: 2
     # --- friction_level
     # where the friction level comes from: tread (fused from the tread passes, mu as the prior) or parameter (mu); one of: tread, parameter
     mu_source: 'tread'

@@ -305,6 +305,36 @@ def test_a_pass_reporting_a_patch_longer_than_the_tire_is_refused():
     assert good.status == Status.OK and good.friction.mu_tread == pytest.approx(0.9)
 
 
+def test_one_corrupt_contact_length_leaves_the_load_and_later_passes_alone():
+    """
+    A pass reporting a 1e-200 m patch (load 0 N by the chord law) among honest ones.
+
+    Before the load had a gate, that pass set Fz to 0 N, and a later pass that reports no
+    length (so takes the filter's) was refused as reaching beyond a 2 mm patch.
+    """
+    est = TireEstimator(EstimatorConfig())
+    twin = TireEstimator(EstimatorConfig())
+    xi = np.linspace(0.0, 0.1, 101)
+    material = est.config.material()
+    pressure = 4.0 * (1.5 * 1962.0 / (0.16 * 0.1)) * (xi / 0.1) * (1.0 - xi / 0.1)
+    lon = 0.008 * material.shear_strain(0.9 * pressure)
+    for k in range(5):
+        honest = TreadProfile(0.1 + 1e-4 * (k % 2), 0.0, 0.001, lon, np.zeros(0), 1e-12)
+        for e in (est, twin):
+            assert e.tread(0.1 * k, honest).status == Status.OK
+    tiny = 1e-200
+    corrupt = est.tread(0.55, TreadProfile(tiny, 0.0, tiny / 101, lon, np.zeros(0), 1e-12))
+    assert corrupt.status != Status.INVALID_INPUT     # legal, and its own load is 0 N
+    assert est.load_updates == {'accepted': 5, 'rejected': 1}
+    unknown = TreadProfile(0.0, 0.0, 0.001, lon, np.zeros(0), 1e-12)
+    after, twin_after = est.tread(0.6, unknown), twin.tread(0.6, unknown)
+    assert after.status == Status.OK and after.friction.normal_load == \
+        twin_after.friction.normal_load
+    assert est.cycle(0.61, omega(20.0), forward(stamp=0.6)).friction.normal_load == \
+        pytest.approx(twin.cycle(0.61, omega(20.0), forward(stamp=0.6)).friction.normal_load,
+                      rel=1e-12)
+
+
 def test_tread_pass_after_a_refused_cycle_does_not_repeat_old_model_fields():
     """A stale cycle clears the model fields that the next tread pass reports."""
     est = TireEstimator(EstimatorConfig())

@@ -229,6 +229,91 @@ def test_load_filter_with_no_pass_is_empty_and_a_restart_replaces_it():
         LoadFilter(0.0, 0.0)
 
 
+def steady_load(gate=5.0, reinit=2, relative_error=0.0):
+    """Return a load filter after 20 passes at 4000 N (50 N noise), and its passes."""
+    rng = np.random.default_rng(7)
+    f = LoadFilter(1.0, relative_error, gate, reinit)
+    passes = [(0.1 * k, 4000.0 + rng.normal(0, 50), rng.normal(0, 2), rng.normal(0, 2))
+              for k in range(20)]
+    for stamp, z, ax, ay in passes:
+        f.update(stamp, z, 50.0 ** 2, (ax, ay))
+    return f, passes
+
+
+@settings(max_examples=40, deadline=None)
+@given(z=st.one_of(st.floats(0.0, 3000.0), st.floats(5000.0, 1e9)), dt=st.floats(0.01, 1.0))
+def test_a_load_outlier_is_rejected_and_leaves_the_filter_as_if_it_never_came(z, dt):
+    """A pass far outside the gate moves nothing: the load after is the twin's without it."""
+    f, passes = steady_load()
+    twin, _ = steady_load()
+    c, p = numpy_kalman(passes, 50.0 ** 2, 1.0, LoadFilter.COEFFICIENT_DRIFT,
+                        LoadFilter.COEFFICIENT_PRIOR_STD)
+    stamp = passes[-1][0] + dt
+    phi = np.array([1.0, 1.0, -1.0])
+    s = phi @ (p + np.diag([50.0 ** 2 / 1.0 * dt] + [LoadFilter.COEFFICIENT_DRIFT * dt] * 2)) \
+        @ phi + 50.0 ** 2
+    if (z - phi @ c) ** 2 <= 25.0 * s:
+        return                   # inside the gate: accepted, the matrix test covers it
+    state = f.update(stamp, z, 50.0 ** 2, (1.0, -1.0))
+    assert state.verdict == Verdict.REJECTED
+    assert state.coefficients == twin.state.coefficients
+    later = stamp + 0.05
+    assert f.at(later, (0.5, 0.5)) == pytest.approx(twin.at(later, (0.5, 0.5)), rel=1e-12)
+
+
+def test_a_corrupt_contact_length_does_not_collapse_the_load():
+    """One pass saying 0 N (a patch of 1e-200 m) among passes at 4000 N: the load stays."""
+    f, passes = steady_load()
+    # The chord law's load of a 1e-200 m patch underflows to 0 N with a variance of ~0.
+    z = contact_length_load(1e-200, 6.35e5, 0.4064)
+    assert z == 0.0
+    assert f.update(2.05, z, (load_slope(1e-200, 6.35e5, 0.4064) * 1e-3) ** 2).verdict == \
+        Verdict.REJECTED
+    assert f.update(2.1, 4010.0, 50.0 ** 2).verdict == Verdict.ACCEPTED
+    assert f.at(2.1)[0] == pytest.approx(4000.0, abs=60.0)
+    # Without a gate (the filter before it had one) the same pass sets the load to 0 N, and
+    # the next honest pass barely moves it: its variance is ~0 against 2500 N^2.
+    free = LoadFilter(1.0, 0.0)
+    for stamp, zk, ax, ay in passes:
+        free.update(stamp, zk, 50.0 ** 2, (ax, ay))
+    free.update(2.05, z, (load_slope(1e-200, 6.35e5, 0.4064) * 1e-3) ** 2)
+    free.update(2.1, 4010.0, 50.0 ** 2)
+    assert free.at(2.1)[0] < 100.0
+
+
+def test_a_real_change_of_load_reinitialises_after_reinit_count_passes():
+    """Payload: two passes that agree at 5000 N re-initialise c0 to their weighted mean."""
+    f, _ = steady_load(reinit=2, relative_error=0.02)
+    _, c1, c2 = f.state.coefficients
+    first = f.update(2.1, 5000.0, 40.0 ** 2, (0.0, 0.0))
+    assert first.verdict == Verdict.REJECTED and len(first.run) == 1
+    second = f.update(2.2, 5100.0 + c1 * 1.0, 60.0 ** 2, (1.0, 0.0))
+    assert second.verdict == Verdict.REINITIALISED
+    # Hand-derived: static loads 5000 and 5100 N, gate variances r + (0.02 x predicted)^2.
+    predicted = [4000.0, 4000.0]
+    weights = []
+    for r, (k, pred) in zip((40.0 ** 2, 60.0 ** 2), enumerate(predicted)):
+        weights.append(1.0 / (r + (0.02 * pred) ** 2))
+    expected = (weights[0] * 5000.0 + weights[1] * 5100.0) / sum(weights)
+    assert second.coefficients[0] == pytest.approx(expected, abs=1.0)
+    assert second.coefficients[1:] == (c1, c2)
+    assert second.covariance[0][0] == pytest.approx(1.0 / sum(weights), rel=0.05)
+    assert f.update(2.3, 5040.0, 50.0 ** 2).verdict == Verdict.ACCEPTED
+
+
+def test_rejected_loads_that_disagree_do_not_reinitialise():
+    f, _ = steady_load(reinit=2)
+    assert f.update(2.1, 100.0, 50.0 ** 2).verdict == Verdict.REJECTED
+    # 9000 N disagrees with 100 N: the run keeps only the newest, one pass short of reinit.
+    state = f.update(2.2, 9000.0, 50.0 ** 2)
+    assert state.verdict == Verdict.REJECTED and len(state.run) == 1
+    assert state.coefficients == steady_load(reinit=2)[0].state.coefficients
+    with pytest.raises(ValueError):
+        LoadFilter(1.0, 0.0, 0.0)
+    with pytest.raises(ValueError):
+        LoadFilter(1.0, 0.0, 5.0, 0)
+
+
 # --- the velocity offset (I10) ---------------------------------------------------------------
 
 @settings(max_examples=40, deadline=None)

@@ -363,8 +363,15 @@ def test_tread_deformation_gives_tread_wrench_and_mu(harness):
     assert h.tread_friction[-1].status == FrictionEstimate.STATUS_INVALID_INPUT
     # Tread passes go to tread_friction only: friction is one message per wheel-speed cycle.
     assert h.friction == []
+    # A legal pass whose contact length (1e-200 m) says 0 N: the load filter's gate rejects it.
+    corrupt = TreadDeformation(contact_length=1e-200, x_start=0.0, x_increment=1e-202,
+                               longitudinal=lon, variance=1e-12)
+    corrupt.header.stamp = to_time(5.2)
+    h.pubs['tread_deformation'].publish(corrupt)
+    h.spin_until(lambda: h.tread_friction[-1].header.stamp == corrupt.header.stamp)
     diag = {kv.key: kv.value for kv in h.node.diagnostics().values}
     assert diag['rejected.tread_deformation: invalid profile'] == '1'
+    assert diag['load.updates.accepted'] == '1' and diag['load.updates.rejected'] == '1'
 
 
 def test_backward_jump_drops_the_old_timeline(harness):

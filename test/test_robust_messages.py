@@ -505,12 +505,13 @@ def test_vehicle_velocity_adversarial(harness):
 # --- tread deformation -------------------------------------------------------------------
 
 CONTACT_LENGTH = 0.10   # the node's default contact_length [m]
+DIAMETER = 2 * 0.4064   # twice the node's default unloaded_radius [m]: no patch is this long
 LENGTHS = (0, 1, 2, 3, 5, 10, 40, 100, 100, 100, 250, 1000)
 HUGE_LENGTH = 100_000
 SCALES = (1e-5, 1e-4, 1e-4, 1e-3, 1e-3, 0.01, 0.1, 1.0, 1e10, 1e100, 1e300)
 T_LENGTH = st.sampled_from(LENGTHS)
-T_CONTACT = st.sampled_from((0.0, CONTACT_LENGTH, CONTACT_LENGTH, 0.25, -0.1, 1e308, math.nan,
-                             math.inf))
+T_CONTACT = st.sampled_from((0.0, CONTACT_LENGTH, CONTACT_LENGTH, 0.25, 1e-200, -0.1,
+                             DIAMETER, 1e308, math.nan, math.inf))
 T_SPACING = st.sampled_from(('fit', 'fit', 'fit', 'zero', 'negative', 'tiny', 'huge', 'nan',
                              'inf', 'past_edge'))
 T_START = st.sampled_from((0.0, 0.0, 0.0, 1e-9, -1e-3, math.nan, 1e300))
@@ -527,9 +528,10 @@ def tread_episode(draw):
     Return ``(message fields, verdict)`` of one adversarial TreadDeformation.
 
     ``verdict`` is 'reject' (the contract makes the profile unusable: fewer than 2 samples,
-    anything non-finite, spacing <= 0, a negative start, length or variance, a lateral array
-    of another length), 'accept' (a nominal profile of realistic size on the patch) or 'either'
-    (legal but extreme: huge deformations, lengths, samples past the trailing edge).
+    anything non-finite, spacing <= 0, a negative start, length or variance, a length of the
+    tire's diameter or more, a lateral array of another length), 'accept' (a nominal profile
+    of realistic size on the patch, its length given) or 'either' (legal but extreme: huge
+    deformations, lengths, samples past the trailing edge; or the length left unknown).
     """
     rng = random.Random(draw(SEEDS))
     # 1 in 200 profiles is 100 000 samples long (each costs some ms in the inversion).
@@ -581,10 +583,14 @@ def tread_verdict(fields: dict, spacing_kind: str, scale: float) -> str:
             not np.all(np.isfinite(lat)):
         return 'reject'
     if fields['x_increment'] <= 0.0 or fields['x_start'] < 0.0 or \
-            fields['contact_length'] < 0.0 or fields['variance'] < 0.0:
+            fields['contact_length'] < 0.0 or fields['variance'] < 0.0 or \
+            fields['contact_length'] >= DIAMETER:
         return 'reject'
+    # An unknown length (0) is the load filter's, which two agreeing corrupt lengths earlier
+    # in the stream re-initialise as they would for a real change: such a profile is 'either'
+    # here (test_estimator covers it after a single corrupt length).
     nominal = (spacing_kind == 'fit' and fields['x_start'] == 0.0 and scale <= 1e-3
-               and fields['contact_length'] in (0.0, CONTACT_LENGTH)
+               and fields['contact_length'] == CONTACT_LENGTH
                and np.max(np.abs(lon)) <= 1e-3 and np.max(np.abs(lat), initial=0.0) <= 1e-3)
     return 'accept' if nominal else 'either'
 

@@ -731,6 +731,8 @@ class EstimatorNode(LifecycleNode):
         values['friction_table.builds'] = str(channel.estimator.table_builds)
         for verdict, count in sorted(channel.mu_updates.items()):
             values[f'friction_level.updates.{verdict}'] = str(count)
+        for verdict, count in sorted(channel.estimator.load_updates.items()):
+            values[f'load.updates.{verdict}'] = str(count)
         along, across = channel.estimator.velocity_offset(ref if math.isfinite(ref)
                                                           else math.inf)
         values['velocity_offset.longitudinal [m/s]'] = f'{along:.6f}'

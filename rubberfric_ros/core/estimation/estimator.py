@@ -44,7 +44,7 @@ inputs) are NaN; the status says why.
 from __future__ import annotations
 
 import bisect
-from collections import deque
+from collections import Counter, deque
 from dataclasses import dataclass, fields, replace
 import enum
 import math
@@ -88,7 +88,8 @@ _ACCELERATION_HISTORY = 64
 _NO_ACCELERATION = (0.0, 0.0)
 # Inputs of the load filter and of the friction filter: changing one restarts that filter.
 _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
-                'contact_length_std', 'load_model_error', 'vertical_stiffness', 'unloaded_radius')
+                'contact_length_std', 'load_model_error', 'vertical_stiffness', 'unloaded_radius',
+                'load_gate', 'load_reinit_count')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
 # A pass updates the velocity offset only with a cycle at most this old [s] (its model force),
 # and the Jacobian is taken by central differences of this velocity step [m/s].
@@ -154,6 +155,8 @@ class EstimatorConfig:
     load_acceleration_window: float = _DEFAULTS['load_acceleration_window']
     contact_length_std: float = _DEFAULTS['contact_length_std']
     load_model_error: float = _DEFAULTS['load_model_error']
+    load_gate: float = _DEFAULTS['load_gate']
+    load_reinit_count: int = _DEFAULTS['load_reinit_count']
     mu_source: str = _DEFAULTS['mu_source']
     mu_prior_std: float = _DEFAULTS['mu_prior_std']
     mu_random_walk: float = _DEFAULTS['mu_random_walk']
@@ -460,6 +463,8 @@ class TireEstimator:
             raise ValueError(reason)
         self._pending: Optional[tuple[EstimatorConfig, FrictionTable]] = None
         self.table_builds = 0
+        # What the load filter's gate did with each pass that measured a load (diagnostics).
+        self.load_updates: Counter = Counter()
         self._config = None
         self._apply(config, config.build_table())
         self.table_builds = 1
@@ -504,7 +509,8 @@ class TireEstimator:
         self._patch = config.patch()
         self._needs_steering = config.steering_joint != ''
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _LOAD_INPUTS):
-            self._load = LoadFilter(config.load_time_constant, config.load_model_error)
+            self._load = LoadFilter(config.load_time_constant, config.load_model_error,
+                                    config.load_gate, config.load_reinit_count)
             self._accelerations = deque(maxlen=_ACCELERATION_HISTORY)
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _FRICTION_INPUTS):
             # The model error is relative to the level: each pass brings its own (I4, I9).
@@ -849,8 +855,9 @@ class TireEstimator:
         self._mu_tread = profile.mu
         self._mu_tread_variance = profile.mu_variance
         if math.isfinite(result.measured_load):
-            self._load.update(stamp, result.measured_load, prepared.measured_variance,
-                              self.acceleration_at(stamp))
+            load = self._load.update(stamp, result.measured_load, prepared.measured_variance,
+                                     self.acceleration_at(stamp))
+            self.load_updates[load.verdict.value] += 1
         self._pool_noise(profile.moments)
         update = self._update_friction(stamp, profile, prepared.load)
         self._update_offset(stamp, profile)

@@ -25,11 +25,10 @@ measurement after the prior is never gated. The reported
 variance adds ``r_model`` to ``P``: the model error of a measurement is largely a bias shared by
 successive passes, which averaging does not remove.
 
-:class:`LoadFilter` is an alpha-beta filter (the steady-state Kalman filter of a
-constant-rate model, with Benedict and Bordner's ``beta = alpha^2 / (2 - alpha)``) of the
-normal load from each pass's contact length, with ``alpha = 1 - exp(-dt / tau)`` for a stated
-time constant ``tau``: it follows a load that ramps (load transfer) without lag and
-extrapolates between passes. Its variance comes from the innovations it sees.
+:class:`LoadFilter` is a Kalman filter of the normal load from each pass's contact length,
+``Fz = c0 + c1 a_x + c2 a_y``: a static part with a memory of ``tau`` and the load transfer of
+the body acceleration, learned from the passes, so a transfer shows between passes; it has the
+same kind of innovation gate and re-initialisation.
 
 Both keep the stamps [s] of their updates and answer for any stamp, so a cycle stamped before a
 pass that has already been applied still sees the state that held at its own stamp.
@@ -178,14 +177,18 @@ class LevelFilter:
         return Verdict.ACCEPTED
 
     def _consistent_run(self, run: tuple) -> tuple:
-        """Drop the oldest members until every one lies within the gate of the run's mean."""
-        while len(run) > 1:
-            weights = [1.0 / max(r, 1e-300) for _, r in run]
-            mean = sum(w * z for w, (z, _) in zip(weights, run)) / sum(weights)
-            if all((z - mean) ** 2 <= self.gate * self.gate * r for z, r in run):
-                break
-            run = run[1:]
-        return run
+        return _consistent_run(run, self.gate)
+
+
+def _consistent_run(run: tuple, gate: float) -> tuple:
+    """Drop the oldest (z, r) until every one lies within ``gate`` sigma of the run's mean."""
+    while len(run) > 1:
+        weights = [1.0 / max(r, 1e-300) for _, r in run]
+        mean = sum(w * z for w, (z, _) in zip(weights, run)) / sum(weights)
+        if all((z - mean) ** 2 <= gate * gate * r for z, r in run):
+            break
+        run = run[1:]
+    return run
 
 
 def contact_length_load(length: float, stiffness: float, radius: float) -> float:
@@ -218,11 +221,13 @@ def load_contact_length(load: float, stiffness: float, radius: float) -> float:
 @dataclass(frozen=True)
 class LoadState:
     """
-    The load filter after the pass at ``stamp`` [s].
+    The load filter after the latest pass it took, at ``stamp`` [s] (a rejected pass keeps it).
 
     ``coefficients`` (c0 [N], c1, c2 [N s^2/m]) of Fz = c0 + c1 a_x + c2 a_y and their
-    ``covariance``; ``variance`` the measurement variance of the latest pass [N^2]; ``passes``
-    the passes since the filter (re)started.
+    ``covariance``; ``variance`` the measurement variance of the latest accepted pass [N^2];
+    ``passes`` the passes since the filter (re)started; ``verdict`` what the latest pass did;
+    ``run`` the rejected passes since the latest accepted one, as (static load [N], gate
+    variance [N^2]).
     """
 
     stamp: float
@@ -230,6 +235,8 @@ class LoadState:
     covariance: tuple
     variance: float
     passes: int
+    verdict: Verdict = Verdict.ACCEPTED
+    run: tuple = ()
 
 
 class LoadFilter:
@@ -250,6 +257,13 @@ class LoadFilter:
     ``relative_error`` [-] is the relative standard deviation of the load law itself, added to
     the reported variance. Without accelerations (phi = (1, 0, 0)) this is a scalar Kalman
     filter of a random-walk load.
+
+    Innovation gate, as the friction level's (I4): a pass whose innovation exceeds ``gate``
+    standard deviations (of the prediction, the pass and the load law's relative error
+    together) is rejected and leaves the coefficients as they were; ``reinit_count`` rejected
+    passes in a row that agree with each other re-initialise the static part c0 to their
+    weighted mean (c1, c2 kept): a corrupt contact length is one pass, a real change of load
+    (payload) persists. The first pass is never gated.
     """
 
     # Prior standard deviation of c1, c2 [N s^2/m]: a car's m h / (2 L) is about 150.
@@ -257,14 +271,21 @@ class LoadFilter:
     # Random walk of c1, c2 [(N s^2/m)^2 / s]: a few N s^2/m per minute.
     COEFFICIENT_DRIFT = 1.0
 
-    def __init__(self, time_constant: float, relative_error: float) -> None:
-        """Create an empty filter (no load known)."""
+    def __init__(self, time_constant: float, relative_error: float, gate: float = math.inf,
+                 reinit_count: int = 2) -> None:
+        """Create an empty filter (no load known); ``gate`` inf: no pass is rejected."""
         if not (math.isfinite(time_constant) and time_constant > 0.0):
             raise ValueError(f'time_constant must be finite and > 0 s, got {time_constant!r}')
         if not (math.isfinite(relative_error) and relative_error >= 0.0):
             raise ValueError(f'relative_error must be finite and >= 0, got {relative_error!r}')
+        if not gate > 0.0:
+            raise ValueError(f'gate must be > 0 (inf: none), got {gate!r}')
+        if not (isinstance(reinit_count, int) and reinit_count >= 1):
+            raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
         self.time_constant = float(time_constant)
         self.relative_error = float(relative_error)
+        self.gate = float(gate)
+        self.reinit_count = reinit_count
         self.reset()
 
     def reset(self) -> None:
@@ -290,7 +311,8 @@ class LoadFilter:
         Take the load ``z`` [N] of variance ``variance`` [N^2] measured by the pass at ``stamp``.
 
         ``acceleration`` (a_x, a_y) [m/s^2] is the body acceleration at the pass. A pass not
-        later than the latest restarts the filter from it.
+        later than the latest restarts the filter from it. The returned state's ``verdict``
+        says whether the pass was accepted, rejected by the gate or re-initialised c0.
         """
         phi = (1.0, float(acceleration[0]), float(acceleration[1]))
         state = self.state
@@ -306,7 +328,14 @@ class LoadFilter:
             ph = [sum(p[i][j] * phi[j] for j in range(3)) for i in range(3)]
             s = sum(phi[i] * ph[i] for i in range(3)) + r
             gain = [v / s for v in ph]
-            innovation = z - sum(c * f for c, f in zip(state.coefficients, phi))
+            predicted = sum(c * f for c, f in zip(state.coefficients, phi))
+            innovation = z - predicted
+            law = (self.relative_error * predicted) ** 2
+            if innovation * innovation > self.gate * self.gate * (s + law):
+                new = self._gated(state, stamp, p, z - (predicted - state.coefficients[0]),
+                                  r, law)
+                self._history.append(new)
+                return new
             c = tuple(ci + gi * innovation for ci, gi in zip(state.coefficients, gain))
             # Joseph-free form is fine here: P - K (P phi)^T, symmetrised.
             new_p = [[p[i][j] - gain[i] * ph[j] for j in range(3)] for i in range(3)]
@@ -315,6 +344,27 @@ class LoadFilter:
             new = LoadState(stamp, c, covariance, r, state.passes + 1)
         self._history.append(new)
         return new
+
+    def _gated(self, state: LoadState, stamp: float, p: list, static: float, r: float,
+               law: float) -> LoadState:
+        """
+        Return the state after a pass rejected by the gate.
+
+        ``static`` [N] is its load less the transfer terms, ``r`` its variance and ``law`` the
+        load law's [N^2].
+        """
+        run = _consistent_run(state.run + ((static, r + law),), self.gate)
+        if len(run) < self.reinit_count:
+            # The state keeps its stamp: a rejected pass does not make the load any younger
+            # (max_tread_age), and the prediction from the old stamp is the same.
+            return replace(state, verdict=Verdict.REJECTED, run=run)
+        weights = [1.0 / max(r, 1e-300) for _, r in run]
+        total = sum(weights)
+        c0 = sum(w * z for w, (z, _) in zip(weights, run)) / total
+        _, c1, c2 = state.coefficients
+        covariance = ((1.0 / total, 0.0, 0.0), (0.0, p[1][1], p[1][2]), (0.0, p[2][1], p[2][2]))
+        return LoadState(stamp, (c0, c1, c2), covariance, r, state.passes + 1,
+                         Verdict.REINITIALISED)
 
     def at(self, stamp: float,
            acceleration: tuple = (0.0, 0.0)) -> Optional[tuple[float, float, float]]:

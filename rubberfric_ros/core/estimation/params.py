@@ -152,6 +152,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'contact length (edge detection), the measurement noise of its Fz [m]', 'load'),
     _f('load_model_error', 0.02, 0.0, 1.0, 'relative standard deviation of the load law '
        '(vertical stiffness, flat-patch chord), added to normal_load_variance [-]', 'load'),
+    _f('load_gate', 5.0, 1.0, 100.0, 'innovation gate of the load: a pass whose contact length '
+       'gives a load further than this many standard deviations (filter, pass and load law '
+       'together) from the filtered load is rejected [-]', 'load'),
+    _i('load_reinit_count', 2, 1, 100, 'consecutive rejected passes that agree with each other '
+       'and re-initialise the static load (a real change, such as payload) [-]', 'load'),
     # Friction level fused from the tread passes.
     _s('mu_source', 'tread', 'where the friction level comes from: tread (fused from the tread '
        'passes, mu as the prior) or parameter (mu)', 'friction_level', ('tread', 'parameter')),
