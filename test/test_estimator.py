@@ -335,6 +335,44 @@ def test_one_corrupt_contact_length_leaves_the_load_and_later_passes_alone():
                       rel=1e-12)
 
 
+def test_a_pass_whose_residual_moments_overflow_leaves_the_noise_pool_alone():
+    """
+    Deformations of 1e24 m on a 2.6e-151 m patch: legal, and the fit's moments overflow.
+
+    Pooled, their NaN and inf stayed in the pooled noise correlation for good; the passes after
+    such a pass must be inverted as by a twin that never saw it.
+    """
+    est = TireEstimator(EstimatorConfig(load_source='parameter'))
+    twin = TireEstimator(EstimatorConfig(load_source='parameter'))
+    n = 101
+    xi = np.arange(n) / (n - 1)
+    length = 2.6e-151
+    wild = TreadProfile(length, 0.0, length / (n - 1) * (1.0 - 1e-9),
+                        1e24 * np.minimum(xi, 1.5 * xi * (1.0 - xi)), np.zeros(0), 0.0)
+    rng = np.random.default_rng(3)
+    material = est.config.material()
+    pressure = 4.0 * (1.5 * 1962.0 / (0.16 * 0.1)) * xi * (1.0 - xi)
+    shape = 0.008 * material.shear_strain(np.minimum(0.9 * pressure, 2e5 * xi))
+
+    def honest():
+        return TreadProfile(0.1, 0.0, 0.001, shape + rng.normal(0.0, 5e-6, n), np.zeros(0),
+                            0.0)
+    for k in range(8):
+        profile = honest()
+        assert est.tread(0.1 * k, profile).status == twin.tread(0.1 * k, profile).status
+    assert est.tread(0.85, wild).status == Status.OK
+    passed = 0
+    for k in range(9, 15):
+        profile = honest()
+        ours, theirs = est.tread(0.1 * k, profile), twin.tread(0.1 * k, profile)
+        assert ours.status == theirs.status
+        assert ours.profile.noise_correlation == theirs.profile.noise_correlation
+        assert ours.friction.mu_tread == theirs.friction.mu_tread or \
+            math.isnan(ours.friction.mu_tread) and math.isnan(theirs.friction.mu_tread)
+        passed += ours.status == Status.OK
+    assert passed > 0 and math.isfinite(est._noise_correlation())
+
+
 def test_tread_pass_after_a_refused_cycle_does_not_repeat_old_model_fields():
     """A stale cycle clears the model fields that the next tread pass reports."""
     est = TireEstimator(EstimatorConfig())

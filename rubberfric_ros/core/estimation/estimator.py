@@ -776,7 +776,9 @@ class TireEstimator:
         return self._noise.estimate()
 
     def _pool_noise(self, moments: Optional[CorrelationMoments]) -> None:
-        if moments is None:
+        if moments is None or not moments.finite():
+            # Non-finite moments (an extreme but legal profile) would make the pool NaN for
+            # good, and every later pass would be whitened with rho stuck at a bound.
             return
         keep = 1.0 - 1.0 / _NOISE_MEMORY
         if self._noise is None:

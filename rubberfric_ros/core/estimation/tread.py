@@ -277,6 +277,11 @@ class CorrelationMoments:
         return CorrelationMoments(factor * self.lag1, factor * self.energy,
                                   factor * self.lag1_poly, factor * self.energy_poly)
 
+    def finite(self) -> bool:
+        """Return True when every sum and coefficient is a number (a pool can take them)."""
+        return math.isfinite(self.lag1) and math.isfinite(self.energy) and \
+            bool(np.all(np.isfinite(self.lag1_poly)) and np.all(np.isfinite(self.energy_poly)))
+
     def estimate(self) -> float:
         """
         Return rho [-] solving lag1 / energy = E[lag1] / E[energy] (method of moments), clipped.
