@@ -136,6 +136,30 @@ def test_sigint_stops_it_too():
             proc.wait()
 
 
+def test_a_shutdown_a_signal_did_first_is_a_clean_stop(monkeypatch):
+    """
+    The signal handler of rclpy shuts the context down from a thread of its own.
+
+    It once did so between the check and the call of main()'s try_shutdown, and the node
+    ended a SIGINT with a traceback ("rcl_shutdown already called"). The race itself is too
+    narrow to provoke; here both sides of it are played in order.
+    """
+    from rubberfric_ros.node import estimator_node
+
+    class RCLError(RuntimeError):
+        """Stands in for rclpy's RCLError, which rclpy does not export."""
+
+    def raced() -> None:
+        raise RCLError('failed to shutdown: rcl_shutdown already called on the given context')
+    monkeypatch.setattr(estimator_node.rclpy, 'try_shutdown', raced)
+    monkeypatch.setattr(estimator_node.rclpy, 'ok', lambda: False)
+    estimator_node._shutdown()
+    # A shutdown that fails while the context is still up is a real error and goes on.
+    monkeypatch.setattr(estimator_node.rclpy, 'ok', lambda: True)
+    with pytest.raises(RCLError):
+        estimator_node._shutdown()
+
+
 def test_out_of_range_parameter_exits_non_zero_with_the_reason():
     path = resolve('estimator')
     done = subprocess.run([path, '--ros-args', '-p', 'min_speed:=-1.0'], env=child_env(),

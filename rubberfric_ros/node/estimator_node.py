@@ -822,8 +822,19 @@ def main(args: Optional[list[str]] = None) -> int:
     finally:
         if node is not None:
             node.destroy_node()
-        rclpy.try_shutdown()
+        _shutdown()
     return code
+
+
+def _shutdown() -> None:
+    """Shut rclpy down unless a signal already did."""
+    try:
+        rclpy.try_shutdown()
+    except Exception:  # noqa: B902 -- RCLError, which rclpy does not export
+        # rclpy's signal handler shuts the context down from a thread of its own, and can do
+        # so between try_shutdown's check and its call ("rcl_shutdown already called").
+        if rclpy.ok():
+            raise
 
 
 if __name__ == '__main__':
