@@ -15,6 +15,7 @@
 """The estimator node in-process: known inputs in, outputs equal to the core's; statuses."""
 
 import math
+import time
 
 from builtin_interfaces.msg import Time
 from conftest import REPO_ROOT
@@ -105,10 +106,11 @@ class Harness:
             _publish(msg)
         contact.publish = recording_publish
 
-    def spin_until(self, condition, timeout=5.0):
-        deadline = self.node.get_clock().now().nanoseconds + timeout * 1e9
+    def spin_until(self, condition, timeout=20.0):
+        # Generous, on the steady clock: the round trips take milliseconds on a quiet machine.
+        deadline = time.monotonic() + timeout
         while not condition():
-            assert self.node.get_clock().now().nanoseconds < deadline, 'timed out'
+            assert time.monotonic() < deadline, 'timed out'
             self.executor.spin_once(timeout_sec=0.005)
 
     def spin_for(self, duration):

@@ -229,7 +229,14 @@ def test_replay_loop_stops_on_sigint(tmp_path):
     node.create_subscription(JointState, '/wheel_speed', lambda msg: received.release(), QOS)
     executor = rclpy.executors.SingleThreadedExecutor(context=context)
     executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
+    # Spun until told to stop, and joined before the executor goes: shutting an executor down
+    # while another thread waits in it can crash the process.
+    stop = threading.Event()
+
+    def spin() -> None:
+        while not stop.is_set():
+            executor.spin_once(timeout_sec=0.05)
+    spinner = threading.Thread(target=spin, daemon=True)
     spinner.start()
     proc = subprocess.Popen(_command('replay') + [str(bag), '--loop', '--wait-timeout', '60'],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -246,10 +253,11 @@ def test_replay_loop_stops_on_sigint(tmp_path):
         if proc.poll() is None:     # never leave a looping replay behind
             proc.kill()
             proc.wait(10)
+        stop.set()
+        spinner.join(60)
         executor.shutdown()
         node.destroy_node()
         rclpy.shutdown(context=context)
-        spinner.join(10)
     assert code == 130, err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and 'interrupted' in lines[0]

@@ -263,7 +263,7 @@ def test_looped_bag_with_sim_time(tmp_path):
     executor.add_node(listener)
     replayer = None
     try:
-        deadline = time.monotonic() + 20
+        deadline = time.monotonic() + 60
         while listener.count_publishers('/friction') < 1:
             assert node.poll() is None, node.communicate()
             assert time.monotonic() < deadline, 'estimator never advertised /friction'
@@ -289,13 +289,18 @@ def test_looped_bag_with_sim_time(tmp_path):
             assert time.monotonic() < wait_until, 'no diagnostics after the time jumps'
             executor.spin_once(timeout_sec=0.05)
         replayer.send_signal(signal.SIGINT)
-        replayer.communicate(timeout=20)
-        end = time.monotonic() + 1.0
-        while time.monotonic() < end:
+        replayer.communicate(timeout=60)
+        # Every jump the estimator logs must show in the outputs compared below: take outputs
+        # until none has come for 2 s (a cycle waits at most a flush period), within 60 s.
+        count, quiet_since, deadline = len(stamps), time.monotonic(), time.monotonic() + 60
+        while time.monotonic() - quiet_since < 2.0:
+            assert time.monotonic() < deadline, 'the estimator kept publishing after the replay'
             executor.spin_once(timeout_sec=0.05)
+            if len(stamps) != count:
+                count, quiet_since = len(stamps), time.monotonic()
         assert node.poll() is None, 'the estimator died'
         node.send_signal(signal.SIGTERM)
-        _, err = node.communicate(timeout=10)
+        _, err = node.communicate(timeout=60)
     finally:
         for proc in (replayer, node):
             if proc is not None and proc.poll() is None:
@@ -446,7 +451,7 @@ def test_bad_parameters_over_the_parameter_service():
         assert values == [1962.0, 1.241, 'constant']
     finally:
         stop.set()
-        thread.join(timeout=5)
+        thread.join(timeout=60)
         # Everything destroyed here, not left to the garbage collector: rclpy handles collected
         # later, in a forked worker of another test, crashed that worker.
         executor.shutdown()

@@ -74,11 +74,11 @@ def test_estimator_resolves_publishes_and_stops_on_sigterm():
     wheel = node.create_publisher(JointState, 'wheel_speed', qos)
     velocity = node.create_publisher(TwistStamped, 'vehicle_velocity', qos)
     try:
-        deadline = time.monotonic() + 20.0
+        deadline = time.monotonic() + 60.0
         k = 0
         while not received:
             assert proc.poll() is None, proc.communicate()[1].decode()
-            assert time.monotonic() < deadline, 'the estimator did not publish within 20 s'
+            assert time.monotonic() < deadline, 'the estimator did not publish within 60 s'
             k += 1
             stamp = Time(sec=100 + k)
             twist = TwistStamped()
