@@ -304,6 +304,16 @@ def run_phase(phase: str, seconds: float, rate: float, executor: str,
         cpu_start['driver'] = cpu_seconds(os.getpid())
         load_start = os.getloadavg()
         steal_start = steal_seconds()
+
+        def send_velocity() -> None:
+            """Stamp the velocity and steering samples now and publish them."""
+            now = time.time_ns()
+            for stamp in stamps[1:]:
+                stamp.sec, stamp.nanosec = divmod(now, NS)
+            velocity.publish(twist)
+            velocity_sent.append(now)
+            if four:
+                steering.publish(steer)
         start = time.perf_counter()
         for k in range(count):
             target = start + k * period
@@ -311,13 +321,7 @@ def run_phase(phase: str, seconds: float, rate: float, executor: str,
             if delay > 0:
                 time.sleep(delay)
             if k % 10 == 0:
-                now = time.time_ns()
-                for stamp in stamps[1:]:
-                    stamp.sec, stamp.nanosec = divmod(now, NS)
-                velocity.publish(twist)
-                velocity_sent.append(now)
-                if four:
-                    steering.publish(steer)
+                send_velocity()
             now = time.time_ns()
             stamps[0].sec, stamps[0].nanosec = divmod(now, NS)
             wheel.publish(msg)
@@ -325,13 +329,7 @@ def run_phase(phase: str, seconds: float, rate: float, executor: str,
         duration = time.perf_counter() - start
         # One sample after the last wheel speed, so that the last cycles are complete too
         # instead of waiting for the node's flush timer.
-        now = time.time_ns()
-        for stamp in stamps[1:]:
-            stamp.sec, stamp.nanosec = divmod(now, NS)
-        velocity.publish(twist)
-        velocity_sent.append(now)
-        if four:
-            steering.publish(steer)
+        send_velocity()
         time.sleep(1.0)
         cpu = {name: cpu_seconds(procs[name].pid) - cpu_start[name] for name in procs}
         cpu['driver'] = cpu_seconds(os.getpid()) - cpu_start['driver']
