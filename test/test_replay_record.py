@@ -188,6 +188,50 @@ def test_record_keeps_every_message_on_signal(tmp_path, signum, typed):
     assert values == [float(k) for k in range(count)]
 
 
+def test_recorder_is_stopped_only_once_it_holds_what_was_seen(tmp_path):
+    """
+    SIGUSR1 reports the counts so far; the kit's Recorder stops once it holds the reference's.
+
+    The reference is what another subscriber saw (here: what was published, acknowledged); a
+    reference the recorder cannot reach is an AssertionError naming the topic, not a bag
+    silently short of messages.
+    """
+    from rubberfric_ros.testing.live import start_recorder
+    from rubberfric_ros.testing.processes import Children, child_environment
+    topic = '/record_counts'
+    children = Children(child_environment(int(os.environ['ROS_DOMAIN_ID']), tmp_path),
+                        tmp_path)
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    want = {topic: 0}
+    try:
+        node = rclpy.create_node('record_counter', context=context)
+        publisher = node.create_publisher(JointState, topic, QOS)
+        recorder = start_recorder(children, tmp_path / 'rec',
+                                  {topic: 'sensor_msgs/msg/JointState'}, timeout=120)
+        recorder.reference = lambda: dict(want)
+        assert recorder.received() == {topic: 0}
+        for k in range(120):
+            msg = JointState()
+            msg.name = ['j']
+            msg.velocity = [float(k)]
+            publisher.publish(msg)
+        assert publisher.wait_for_all_acked(rclpy.duration.Duration(seconds=30))
+        want[topic] = 120
+        recorder.wait_complete(timeout=120)
+        assert recorder.received()[topic] == 120
+        want[topic] = 125
+        with pytest.raises(AssertionError, match=r'/record_counts.*\(120, 125\)'):
+            recorder.wait_complete(timeout=1.0)
+        want[topic] = 120
+        assert recorder.stop() == tmp_path / 'rec'
+        node.destroy_node()
+    finally:
+        children.stop_all()
+        rclpy.shutdown(context=context)
+    assert bag_info(tmp_path / 'rec').counts == {topic: 120}
+
+
 def test_replay_into_record_round_trips_bytes_and_clock(tmp_path):
     """Replay -> record: the same CDR bytes in the same order; /clock carries the bag time."""
     from rubberfric_ros.cli import build_parser

@@ -21,7 +21,9 @@ TOPIC=pkg/msg/Name`` or, if not given, from the ROS graph once a publisher appea
 SIGTERM stop the recording and close the bag properly (MCAP summary and ``metadata.yaml``), so
 every message already received is kept. When every topic is subscribed (and, with
 ``--wait-publishers``, matched to a publisher) one line ``record: ready`` goes to stdout: a
-script can start its replay after reading it.
+script can start its replay after reading it. SIGUSR1 asks for the counts so far: one line
+``record: received TOPIC=N ...`` on stdout (every recorded topic), so a script can stop the
+recording once it holds what another subscriber has seen, rather than after some idle time.
 
 Exit codes: 0 closed cleanly (also after SIGINT / SIGTERM), 1 the bag cannot be written or a type
 is unknown, 2 bad command line.
@@ -82,6 +84,20 @@ class _Stop:
         self.signum = signum
 
 
+class _Report:
+    """Set by SIGUSR1: the spin loop prints the counts so far (signal-safe: only a flag here)."""
+
+    def __init__(self) -> None:
+        self.asked = False
+
+    def __call__(self, signum, frame) -> None:
+        self.asked = True
+
+
+def _counts_line(topics: list, received: dict) -> str:
+    return f'{PROG}: received ' + ' '.join(f'{t}={received.get(t, 0)}' for t in topics)
+
+
 def run(args) -> int:
     """Record as asked by the parsed ``args``; return the exit code."""
     from rubberfric_ros.bag.msgdefs import typestore
@@ -107,8 +123,11 @@ def run(args) -> int:
     writer = BagWriter(args.outdir, {'rubberfric.recorded_by': PROG})
     writer.open()
     stop = _Stop()
+    report = _Report()
     previous = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    previous[signal.SIGUSR1] = signal.signal(signal.SIGUSR1, report)
     count = 0
+    received: dict = {}
     last_message = [0.0]
     try:
         rclpy.init(args=args.ros_args, signal_handler_options=SignalHandlerOptions.NO)
@@ -128,6 +147,7 @@ def run(args) -> int:
                 nonlocal count
                 writer.write_raw(topic, clock.now().nanoseconds, data)
                 count += 1
+                received[topic] = received.get(topic, 0) + 1
                 last_message[0] = time.monotonic()
             return callback
 
@@ -161,6 +181,9 @@ def run(args) -> int:
                 ready = True
                 print(f'{PROG}: ready', flush=True)
             executor.spin_once(timeout_sec=0.02)
+            if report.asked:
+                report.asked = False
+                print(_counts_line(topics, received), flush=True)
             now = time.monotonic()
             if args.duration and now - started >= args.duration:
                 break

@@ -28,11 +28,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import itertools
 from pathlib import Path
+import threading
 import time
 from typing import Callable, Mapping, Optional, Sequence
 
 from rubberfric_ros.testing.processes import (Children, installed_executable, QUEUE_DEPTH,
-                                              queue_parameters, wait_for_line)
+                                              queue_parameters)
 
 __all__ = ['OUTPUT_TYPES', 'LiveEstimator', 'Recorder', 'start_estimator', 'start_recorder',
            'replay', 'answered', 'Lifecycle']
@@ -118,10 +119,16 @@ class Lifecycle:
                                      f'{timeout:.0f} s')
             self.executor.spin_once(timeout_sec=0.05)
 
-    def wait_counts(self, least: int, timeout: float, alive: Callable[[], bool]) -> bool:
-        """Spin until every counted topic has ``least`` messages; return whether it did."""
+    def wait_counts(self, least: int, timeout: float, alive: Callable[[], bool],
+                    suffix: str = '') -> bool:
+        """
+        Spin until every counted topic ending in ``suffix`` has ``least`` messages.
+
+        Returns whether it did within ``timeout`` [s] while ``alive()``.
+        """
         deadline = time.monotonic() + timeout
-        while min(self.counts.values(), default=least) < least:
+        while min((n for t, n in self.counts.items() if t.endswith(suffix)),
+                  default=least) < least:
             if time.monotonic() > deadline or not alive():
                 return False
             self.executor.spin_once(timeout_sec=0.05)
@@ -199,6 +206,10 @@ class LiveEstimator:
 
     def answered(self) -> dict:
         """Return the friction messages received so far per friction topic."""
+        return {t: n for t, n in self.lifecycle.counts.items() if t.endswith('/friction')}
+
+    def seen(self) -> dict:
+        """Return the messages received so far per output topic (all of them)."""
         return dict(self.lifecycle.counts)
 
     def take(self) -> None:
@@ -213,7 +224,7 @@ class LiveEstimator:
         so after a replay of N wheel-speed messages this returns once the node is done with
         them, however slow the machine (AssertionError after ``timeout`` [s] or if it died).
         """
-        if not self.lifecycle.wait_counts(cycles, timeout, self.alive):
+        if not self.lifecycle.wait_counts(cycles, timeout, self.alive, '/friction'):
             raise AssertionError(f'{self.node} answered {self.answered()} of {cycles} cycles '
                                  f'within {timeout:g} s\n--- estimator log ---\n{self.log()}')
 
@@ -307,7 +318,8 @@ def start_estimator(children: Children, work: Path, domain_id: int,
         live.lifecycle.wait_for_services(timeout, live.alive)
         live.lifecycle.transition('configure', 'inactive', timeout)
         live.lifecycle.transition('activate', 'active', timeout)
-        live.lifecycle.count({t: m for t, m in outputs.items() if t.endswith('/friction')})
+        # Every output is counted: a recorder is stopped once it holds what this client saw.
+        live.lifecycle.count(outputs)
         live.lifecycle.wait_matched(timeout, live.alive)
     except AssertionError as error:
         raise AssertionError(f'{error}\n--- estimator log ---\n{live.log()}') from None
@@ -315,44 +327,108 @@ def start_estimator(children: Children, work: Path, domain_id: int,
 
 
 class Recorder:
-    """A running ``record`` of some topics into a bag folder."""
+    """
+    A running ``record`` of some topics into a bag folder.
 
-    def __init__(self, children: Children, path: Path, name: str) -> None:
-        """Hold the child ``name`` writing bag folder ``path``."""
+    ``reference()`` returns the counts per topic another subscriber has seen (a live estimator's
+    :meth:`LiveEstimator.seen`) and ``spin()`` lets that subscriber take what arrived: the
+    recorder is stopped only once it holds as many messages as the reference on every topic
+    both have, however slowly its own deliveries arrive on a loaded machine.
+    """
+
+    def __init__(self, children: Children, path: Path, name: str, proc,
+                 reference: Optional[Callable[[], dict]] = None,
+                 spin: Optional[Callable[[], None]] = None) -> None:
+        """Hold the child ``name`` writing bag folder ``path``; read its stdout lines."""
         self.children = children
         self.path = path
         self.name = name
+        self.reference = reference
+        self.spin = spin or (lambda: time.sleep(0.05))
+        self.ready = threading.Event()
+        self._proc = proc
+        self._counts: dict = {}
+        self._reported = threading.Condition()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self) -> None:
+        for line in self._proc.stdout:
+            words = line.split()
+            if line.strip() == 'record: ready':
+                self.ready.set()
+            elif words[:2] == ['record:', 'received']:
+                counts = dict(w.rsplit('=', 1) for w in words[2:])
+                with self._reported:
+                    self._counts = {t: int(n) for t, n in counts.items()}
+                    self._reported.notify_all()
+
+    def received(self, timeout: float = 10.0) -> dict:
+        """Ask the recorder (SIGUSR1) for its counts per topic; return them ({} if no answer)."""
+        import signal
+        with self._reported:
+            self._counts = {}
+            if self._proc.poll() is not None:
+                return {}
+            self._proc.send_signal(signal.SIGUSR1)
+            self._reported.wait_for(lambda: bool(self._counts), timeout)
+            return dict(self._counts)
+
+    def wait_complete(self, timeout: float = 120.0) -> None:
+        """Wait until the recorder holds what the reference saw (AssertionError if not)."""
+        if self.reference is None:
+            return
+        deadline = time.monotonic() + timeout
+        while True:
+            self.spin()
+            want = self.reference()
+            have = self.received()
+            short = {t: (have.get(t, 0), n) for t, n in want.items()
+                     if t in have and have[t] < n}
+            if have and not short:
+                return
+            if time.monotonic() > deadline or self._proc.poll() is not None:
+                raise AssertionError(
+                    f'the recorder holds fewer messages than were published (topic: '
+                    f'(recorded, seen)): {short or "no answer"}: {self.children.log(self.name)}')
 
     def stop(self, timeout: float = 60.0) -> Path:
         """
-        Stop the recorder with SIGINT and return the bag folder.
+        Stop the recorder with SIGINT, once it holds the reference's messages; return its bag.
 
-        It first takes every message already queued for it, then closes the bag (MCAP summary,
-        ``metadata.yaml``). Call it once the outputs are complete: the replay fixture waits
-        for the estimator to have answered every wheel-speed message of the bag.
+        Call it once the outputs are complete (the replay fixture waits for the estimator to
+        have answered every wheel-speed message of the bag); the recorder then closes the bag
+        (MCAP summary, ``metadata.yaml``).
         """
         import signal
+        self.wait_complete(max(timeout, 120.0))
         code = self.children.stop(self.name, timeout, signal.SIGINT)
         assert code == 0, f'record exited with {code}: {self.children.log(self.name)}'
         return self.path
 
 
 def start_recorder(children: Children, path: Path, topics: Mapping[str, str],
-                   timeout: float = 60.0, name: str = 'record') -> Recorder:
+                   timeout: float = 60.0, name: str = 'record',
+                   estimator: Optional[LiveEstimator] = None) -> Recorder:
     """
     Record ``topics`` (name -> type) into bag folder ``path``; return once it is ready.
 
-    Ready means every topic is subscribed and has a publisher.
+    Ready means every topic is subscribed and has a publisher. With ``estimator`` the recorder
+    is stopped only once it holds every output of it the test's own client received.
     """
     import subprocess as sp
     types = [a for t, msgtype in topics.items() for a in ('--type', f'{t}={msgtype}')]
     proc = children.start(name, [installed_executable('record'), str(path), *topics, *types,
                                  '--wait-publishers', '--depth', str(QUEUE_DEPTH)],
                           stdout=sp.PIPE)
-    if not wait_for_line(proc, 'record: ready', timeout):
-        raise AssertionError(f'the recorder was not ready within {timeout:g} s: '
-                             f'{children.log(name)}')
-    return Recorder(children, path, name)
+    recorder = Recorder(children, path, name, proc,
+                        estimator.seen if estimator is not None else None,
+                        estimator.take if estimator is not None else None)
+    deadline = time.monotonic() + timeout
+    while not recorder.ready.wait(0.1):
+        if time.monotonic() > deadline or proc.poll() is not None:
+            raise AssertionError(f'the recorder was not ready within {timeout:g} s: '
+                                 f'{children.log(name)}')
+    return recorder
 
 
 def replay(children: Children, bag: Path, topics: Sequence[str], rate: float = 1.0,

@@ -124,7 +124,8 @@ def rubberfric_recorder(rubberfric_processes, tmp_path):
             topics = estimator.outputs
         count[0] += 1
         path = tmp_path / f'outputs_{count[0]}'
-        return start_recorder(rubberfric_processes, path, dict(topics), name=f'record{count[0]}')
+        return start_recorder(rubberfric_processes, path, dict(topics), name=f'record{count[0]}',
+                              estimator=estimator)
     return record
 
 
