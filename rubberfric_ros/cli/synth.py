@@ -24,6 +24,7 @@ same bytes; the command, world, scenario, seed and every parameter are in the ba
 """
 
 import argparse
+import os
 
 from rubberfric_ros.cli.common import UsageError
 from rubberfric_ros.support.args import finite, float_list, seed
@@ -348,6 +349,12 @@ def _check_outdir(args) -> None:
         ancestor = ancestor.parent
     if not ancestor.is_dir():
         raise UsageError(f'cannot create {out}: {ancestor} is not a folder')
+    # Permission bits say little for root or on special file systems: try it, and leave nothing.
+    import tempfile
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix='.rubberfric-probe-', dir=ancestor))
+    except OSError as exc:
+        raise UsageError(f'cannot create {out}: {exc.strerror or exc}') from None
 
 
 def run(args) -> int:
