@@ -136,7 +136,9 @@ def test_a_fully_sliding_patch_carries_mu_kinetic_fz(exponent, fz, mu, direction
     v_c = SPEED + slide * math.cos(direction)
     v_lat = -slide * math.sin(direction)
     patch = BrushPatch(tire, RUBBER, 1)
-    state = patch.run_steady([SPEED], [v_lat], [v_c], [fz], [mu])
+    # A rigid carcass is steady once every bristle entered at today's inputs: one contact
+    # length, one cell per step (run_steady's default rolls 12.7 of them).
+    state = patch.run_steady([SPEED], [v_lat], [v_c], [fz], [mu], steps=3 * tire.cells)
     mu_k = mu * (1.0 - decay * (1.0 - math.exp(-slide / tire.decay_speed)))
     assert state.adhesion_fraction[0] == 0.0
     assert math.hypot(state.fx[0], state.fy[0]) == pytest.approx(mu_k * fz, rel=1e-6)
@@ -151,7 +153,8 @@ def test_small_slip_stiffness_does_not_depend_on_the_pressure(exponent, fz):
     tire = TireSpec.contract(pressure_exponent=exponent, carcass_stiffness=math.inf, cells=128)
     sigma = 1e-5
     patch = BrushPatch(tire, RUBBER, 1)
-    state = patch.run_steady([SPEED], [0.0], [SPEED * (1.0 + sigma)], [fz], [1.0])
+    state = patch.run_steady([SPEED], [0.0], [SPEED * (1.0 + sigma)], [fz], [1.0],
+                             steps=3 * tire.cells)
     theoretical = sigma / (1.0 + sigma)
     stiffness = float(tire.slip_stiffness(RUBBER, fz))
     assert state.fx[0] / theoretical == pytest.approx(stiffness, rel=2e-3)
