@@ -367,15 +367,38 @@ def _synth(*args):
     (['braking', '/proc/rubberfric-cannot-write-here/x'], 'cannot'),
     (['braking', '{bag}'], 'exists'),
 ])
-def test_synth_mistakes_are_one_line_exit_2(tmp_path, args, words):
-    """User mistakes give exit code 2 and one stderr line, and leave no bag behind."""
+def test_synth_mistakes_are_one_line_exit_2(tmp_path, capfd, args, words):
+    """
+    User mistakes give exit code 2 and one stderr line, and leave no bag behind.
+
+    In the test process (``main`` as the console script calls it, argparse's exit included):
+    a new interpreter per case would cost more than the cases; the process boundary itself is
+    covered by test_a_synth_mistake_in_its_own_process_is_one_line.
+    """
+    from rubberfric_ros.cli import main
     args = [a.format(tmp=tmp_path, bag=BAGS_DIR / 'braking') for a in args]
-    out = _synth(*args)
-    assert out.returncode == 2, out.stderr
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and 'Traceback' not in out.stderr, out.stderr
+    try:
+        code = main(['synth', *args])
+    except SystemExit as exit_:
+        code = exit_.code
+    err = capfd.readouterr().err
+    assert code == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and 'Traceback' not in err, err
     assert words in lines[0]
     assert not (tmp_path / 'x').exists()
+
+
+def test_a_synth_mistake_in_its_own_process_is_one_line(tmp_path):
+    """The installed command: exit code 2, one line on stderr, no traceback, no bag."""
+    for args, words in ((['drifting', str(tmp_path / 'x')], 'invalid choice'),
+                        (['braking', str(tmp_path / 'x'), '--mass', '-4'], 'mass')):
+        out = _synth(*args)
+        assert out.returncode == 2, out.stderr
+        lines = out.stderr.strip().splitlines()
+        assert len(lines) == 1 and 'Traceback' not in out.stderr, out.stderr
+        assert words in lines[0]
+        assert not (tmp_path / 'x').exists()
 
 
 def test_synth_writes_bag_and_params(tmp_path):
