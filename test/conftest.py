@@ -24,6 +24,8 @@ from pathlib import Path
 import sys
 import tempfile
 
+import pytest
+
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 # A domain id of our own, derived from the process id, so parallel runs do not hear each other;
 # within 1-59, the part of ROS 2's safe range (0-101 on Linux) that the demo (60-99) and the
@@ -53,3 +55,42 @@ def flat_parameters(tree: dict, prefix: str = '') -> dict:
         else:
             out[prefix + key] = value
     return out
+
+
+def _shared_folder(tmp_path_factory) -> Path:
+    """Return a folder all xdist workers of this run share (the run's own base temp)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if _WORKER.startswith('gw') else base
+
+
+@pytest.fixture(scope='session')
+def bundled_offline(tmp_path_factory):
+    """
+    Return ``get(name)``: the offline run of bundled bag ``name`` with its default parameters.
+
+    What ``evaluate_to_bytes`` returns (Parquet bytes of cycles and passes, the run), computed
+    once per test run, whichever xdist worker asks first (a file lock makes the others wait):
+    several test files judge the same eight runs, and each bag costs seconds. Every call
+    returns a fresh copy, so a test that changes it cannot change another's.
+    """
+    import fcntl
+    import pickle
+
+    from rubberfric_ros.analysis.offline import evaluate_to_bytes
+    from rubberfric_ros.analysis.paramfile import default_parameter_file, vehicle_setup
+    folder = _shared_folder(tmp_path_factory) / 'bundled-offline'
+    folder.mkdir(exist_ok=True)
+
+    def get(name: str) -> dict:
+        path = folder / f'{name}.pickle'
+        with open(folder / f'{name}.lock', 'w') as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if not path.exists():
+                bag = REPO_ROOT / 'bags' / name
+                result = evaluate_to_bytes(str(bag), vehicle_setup(default_parameter_file(bag)))
+                staged = path.with_suffix('.partial')
+                staged.write_bytes(pickle.dumps(result))
+                staged.replace(path)
+            data = path.read_bytes()
+        return pickle.loads(data)
+    return get

@@ -27,12 +27,12 @@ import shutil
 import subprocess
 import sys
 
-from conftest import REPO_ROOT
+from conftest import flat_parameters, REPO_ROOT
 import pytest
 from robust_helpers import assert_one_clear_line
 from rubberfric_ros.analysis.accuracy import tire_accuracy
 from rubberfric_ros.analysis.gate import check, GateError, LIMITS, load_gate, parse_gate
-from rubberfric_ros.analysis.health import TireFigures
+from rubberfric_ros.analysis.health import bag_figures, TireFigures
 from rubberfric_ros.core.estimation.health import TireHealth
 from rubberfric_ros.testing.bags import bundled_bag, edited_copy, stuck_contact_length, tread_gain
 import yaml
@@ -170,30 +170,74 @@ def test_a_limit_the_bag_cannot_give_fails_with_the_reason():
 
 # The command ----------------------------------------------------------------------------------
 
-def test_every_bundled_bag_passes_the_shipped_gate(tmp_path):
-    """The figures of a consistent estimator on sound data (README, "Accuracy gate")."""
-    result = _cli(str(REPO_ROOT / 'bags'), '--out', str(tmp_path / 'out'), '--gate', str(GATE),
-                  '--json')
-    assert result.returncode == 0, result.stderr
-    report = json.loads(result.stdout)
-    assert report['gate']['failed'] == [] and len(report['bags']) == 8
-    # Only the front tires of the acceleration run never slide: skipped, not failed.
-    assert report['gate']['skipped']
-    assert all(line.startswith(('acceleration fl', 'acceleration fr'))
-               for line in report['gate']['skipped'])
-    for bag in report['bags']:
-        for tire, f in bag['figures'].items():
-            h = f['health']
-            assert f['answered'] == 1.0 and h['cycles_refused'] == 0.0
-            assert h['passes_refused'] == 0.0 and h['load_updates'] >= 50
+BUNDLED = sorted(p.name for p in (REPO_ROOT / 'bags').iterdir() if (p / 'metadata.yaml').is_file())
+
+
+def _plain(value):
+    """Figures as the command's JSON has them: non-finite floats as None."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _bag_figures(bundled_offline, name: str) -> dict:
+    result = bundled_offline(name)
+    assert 'error' not in result, result
+    return bag_figures(result['cycles'], result['passes'], result['run'].health)
+
+
+def test_every_bundled_bag_passes_the_shipped_gate(bundled_offline):
+    """
+    The figures of a consistent estimator on sound data (README, "Accuracy gate").
+
+    The eight bags' offline runs are shared with the other bundled-bag tests (one run each per
+    test session); the command itself is checked on two of them below.
+    """
+    gate = load_gate(GATE)
+    assert len(BUNDLED) == 8
+    failed, skipped = [], []
+    for name in BUNDLED:
+        for tire, f in _bag_figures(bundled_offline, name).items():
+            failed += check(gate, tire, f, name, skipped)
+            h = f.health
+            assert f.answered == 1.0 and h.cycles_refused == 0.0, (name, tire)
+            assert h.passes_refused == 0.0 and h.load_updates >= 50, (name, tire)
             # Consistent or cautious, never overconfident: below the upper 95 % bound.
-            assert h['load_nis_mean'] <= h['load_nis_high'], (bag['name'], tire)
+            assert h.load_nis_mean <= h.load_nis_high, (name, tire)
             # Tread and model forces agree within 6.5 % of Fz (worst cornering rl, 5.9 %: the
             # level's pressure-shape bias on a tire with a forward-leaning pressure peak).
-            assert h['tread_force_rms_percent'] < 6.5, (bag['name'], tire)
-    summary = tmp_path / 'out' / 'summary' / 'braking.parquet'
+            assert h.tread_force_rms_percent < 6.5, (name, tire)
+    assert failed == []
+    # Only the front tires of the acceleration run never slide: skipped, not failed.
+    assert skipped
+    assert all(line.startswith(('acceleration fl', 'acceleration fr')) for line in skipped)
+
+
+def test_the_command_gates_the_figures_the_library_computes(tmp_path, bundled_offline):
+    """``evaluate --gate --json``: exit 0, the same figures in its JSON and summary Parquet."""
     import pyarrow.parquet as pq
-    table = pq.read_table(summary).to_pydict()
+    names = ('acceleration', 'braking')
+    result = _cli(*(str(REPO_ROOT / 'bags' / n) for n in names), '--out', str(tmp_path / 'out'),
+                  '--gate', str(GATE), '--json')
+    assert result.returncode == 0, result.stderr
+    report = json.loads(result.stdout)
+    assert report['gate']['failed'] == [] and len(report['bags']) == 2
+    assert report['gate']['skipped'] and all(
+        line.startswith(('acceleration fl', 'acceleration fr'))
+        for line in report['gate']['skipped'])
+    for bag in report['bags']:
+        library = _bag_figures(bundled_offline, bag['name'])
+        assert set(bag['figures']) == set(library) == set(TIRES)
+        for tire, f in bag['figures'].items():
+            # Same code, same inputs, another process: equal within a last-bit tolerance.
+            mine, theirs = flat_parameters(f), flat_parameters(_plain(library[tire].as_dict()))
+            assert set(mine) == set(theirs)
+            for key, value in theirs.items():
+                assert mine[key] == (pytest.approx(value, rel=1e-12)
+                                     if isinstance(value, float) else value), (tire, key)
+    table = pq.read_table(tmp_path / 'out' / 'summary' / 'braking.parquet').to_pydict()
     json_fl = [b for b in report['bags'] if b['name'] == 'braking'][0]['figures']['fl']
     row = table['tire'].index('fl')
     assert table['load_nis_mean'][row] == json_fl['health']['load_nis_mean']
@@ -261,7 +305,8 @@ def test_a_doubled_vertical_stiffness_fails_only_against_ground_truth(faulty):
 
 
 def test_a_drive_without_ground_truth_is_judged_on_health_alone(tmp_path):
-    source = bundled_bag('cornering')
+    # A 6 s bag: the 20 s ones judge the same way at three times the cost.
+    source = bundled_bag('braking_in_turn')
     truth = [f'/{t}/ground_truth/{kind}' for t in TIRES
              for kind in ('contact_wrench', 'friction')]
     drive = edited_copy(source, tmp_path / 'drive', lambda topic, msg: None, truth)

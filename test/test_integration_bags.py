@@ -42,7 +42,6 @@ import pyarrow.parquet as pq
 import pytest
 from rubberfric_msgs.msg import FrictionEstimate
 from rubberfric_ros.analysis.accuracy import accuracy_by_tire, LOW_MU, TOLERANCE
-from rubberfric_ros.analysis.offline import evaluate_to_bytes
 from rubberfric_ros.analysis.paramfile import default_parameter_file, vehicle_setup
 from rubberfric_ros.analysis.truth import read_truth
 from rubberfric_ros.bag.reader import bag_info, iter_raw
@@ -90,14 +89,14 @@ INDEPENDENCE = 0.04
 
 
 @pytest.fixture(scope='module')
-def evaluated():
+def evaluated(bundled_offline):
     """Return a function that re-estimates a bundled bag offline, cached per bag."""
     cache = {}
 
     def run(name):
         if name not in cache:
             bag = BAGS_DIR / name
-            result = evaluate_to_bytes(str(bag), vehicle_setup(default_parameter_file(bag)))
+            result = bundled_offline(name)
             assert 'error' not in result, result
             cycles = pq.read_table(io.BytesIO(result['cycles']))
             passes = pq.read_table(io.BytesIO(result['passes']))
