@@ -29,8 +29,6 @@ import pytest
 from rclpy.serialization import deserialize_message
 from rubberfric_msgs.msg import TreadDeformation
 from rubberfric_ros.analysis.health import bag_figures
-from rubberfric_ros.analysis.offline import evaluate_to_bytes
-from rubberfric_ros.analysis.paramfile import vehicle_setup
 from rubberfric_ros.bag.reader import iter_raw
 from sensor_msgs.msg import JointState
 import yaml
@@ -48,10 +46,11 @@ def _shown(value: float, digits: int) -> str:
     return f'{value:.{digits}f}' if math.isfinite(value) else 'nan'
 
 
-def test_health_diagnostics_equal_the_offline_figures_and_restart_each_period():
+def test_health_diagnostics_equal_the_offline_figures_and_restart_each_period(bundled_offline):
     parameters = flat_parameters(yaml.safe_load((BAG / 'vehicle.yaml').read_text())
                                  ['/**/estimator']['ros__parameters'])
-    result = evaluate_to_bytes(str(BAG), vehicle_setup(BAG / 'vehicle.yaml'))
+    # The offline run with the bag's default parameters file, vehicle.yaml (shared per session).
+    result = bundled_offline(BAG.name)
     offline = bag_figures(result['cycles'], result['passes'], result['run'].health)
     node = Captured(parameters)
     try:
