@@ -188,6 +188,11 @@ def test_a_contact_length_of_the_tires_diameter_or_more_is_invalid():
         TreadStatus.INVALID_INPUT
 
 
+_PROFILE = brush_profile(FILLED, 0.05, 0.02)[0]
+# The profile at scale 1 and its analysis: the same for every example below.
+_UNIT_REFERENCE = (_PROFILE, analyse_profile(FILLED, _PROFILE, L0, W, FZ, L))
+
+
 @settings(max_examples=60, deadline=None)
 @given(exponent=st.floats(-250.0, 2.0))
 def test_mu_does_not_depend_on_the_unit_of_length(exponent):
@@ -198,10 +203,9 @@ def test_mu_does_not_depend_on_the_unit_of_length(exponent):
     a singular system (an exception, not a result); it must give mu at any scale.
     """
     s = 10.0 ** exponent
-    profile, _ = brush_profile(FILLED, 0.05, 0.02)
+    profile, reference = _UNIT_REFERENCE
     scaled = TreadProfile(L * s, 0.0, profile.x_increment * s, profile.longitudinal,
                           profile.lateral, profile.variance)
-    reference = analyse_profile(FILLED, profile, L0, W, FZ, L)
     result = analyse_profile(FILLED, scaled, L0, W, FZ * s, L * s)
     assert result.status == TreadStatus.OK
     assert result.mu == pytest.approx(reference.mu, rel=1e-9)
