@@ -372,13 +372,27 @@ def test_a_folder_of_bags_and_clashing_names(tmp_path):
     assert 'no bags in it' in plan([str(tmp_path / 'empty')])[0].error
 
 
-def test_user_mistakes_are_one_line_and_exit_2(tmp_path):
+def _main(capfd, *args) -> tuple[int, str]:
+    """Run the command line in this process (as the console script does); (code, stderr)."""
+    from rubberfric_ros.cli import main
+    try:
+        code = main(list(args))
+    except SystemExit as exit_:
+        code = exit_.code
+    return code, capfd.readouterr().err
+
+
+def test_user_mistakes_are_one_line_and_exit_2(tmp_path, capfd):
     for args in (['--params', str(tmp_path / 'none.yaml')], ['--workers', '2'],
                  ['--engine', 'dask', '--workers', '0'],
                  ['--engine', 'dask', '--scheduler', 'tcp://127.0.0.1:1', '--workers', '2']):
-        result = _cli('evaluate', str(BAG), '--out', str(tmp_path / 'o'), *args)
-        assert result.returncode == 2, (args, result.stderr)
-        assert len(result.stderr.strip().splitlines()) == 1, (args, result.stderr)
+        code, err = _main(capfd, 'evaluate', str(BAG), '--out', str(tmp_path / 'o'), *args)
+        assert code == 2, (args, err)
+        assert len(err.strip().splitlines()) == 1 and 'Traceback' not in err, (args, err)
+    # And once through a process of its own: exit code and stderr as a shell sees them.
+    result = _cli('evaluate', str(BAG), '--out', str(tmp_path / 'o'), '--workers', '2')
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1, \
+        result.stderr
     bad = tmp_path / 'bad.yaml'
     bad.write_text('/estimator:\n  ros__parameters:\n    tires: [fl]\n    fl: {nope: 1}\n')
     result = _cli('evaluate', str(BAG), '--params', str(bad), '--out', str(tmp_path / 'o'))
@@ -386,9 +400,9 @@ def test_user_mistakes_are_one_line_and_exit_2(tmp_path):
     assert "unknown estimator parameter 'fl.nope'" in result.stderr
 
 
-def test_the_progress_bar_only_appears_on_a_terminal(tmp_path):
-    piped = _cli('evaluate', str(BAG), '--out', str(tmp_path / 'a'))
-    assert piped.returncode == 0 and piped.stderr == ''
+def test_the_progress_bar_only_appears_on_a_terminal(tmp_path, capfd):
+    # Not a terminal: pytest's captured stderr.
+    assert _main(capfd, 'evaluate', str(BAG), '--out', str(tmp_path / 'a')) == (0, '')
     master, slave = pty.openpty()
     # A terminal of 24 x 80 (a fresh pty has 0 columns, where tqdm draws nothing).
     fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack('HHHH', 24, 80, 0, 0))

@@ -305,8 +305,7 @@ def test_a_doubled_vertical_stiffness_fails_only_against_ground_truth(faulty):
 
 
 def test_a_drive_without_ground_truth_is_judged_on_health_alone(tmp_path):
-    # A 6 s bag: the 20 s ones judge the same way at three times the cost.
-    source = bundled_bag('braking_in_turn')
+    source = bundled_bag('cornering')
     truth = [f'/{t}/ground_truth/{kind}' for t in TIRES
              for kind in ('contact_wrench', 'friction')]
     drive = edited_copy(source, tmp_path / 'drive', lambda topic, msg: None, truth)
