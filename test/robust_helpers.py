@@ -24,11 +24,9 @@ from __future__ import annotations
 import os
 from pathlib import Path
 import subprocess
-import sys
 from typing import Optional, Sequence
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
-VENV_BIN = Path(sys.executable).parent
 NS = 1_000_000_000
 # Start of the synthetic bags' clock [ns]: a plausible epoch, far from 0, so that a bug which
 # mixes wall-clock and bag time shows up as a huge age rather than passing by accident.
@@ -36,25 +34,23 @@ T0_NS = 1_700_000_000 * NS
 
 
 def console_script(name: str) -> str:
-    """Return the installed console script ``name`` (``.venv/bin/<name>``)."""
-    path = VENV_BIN / name
-    if not path.exists():
-        raise FileNotFoundError(f'console script {path} is not installed (run make setup)')
-    return str(path)
+    """Return installed executable ``name`` as ``ros2 run`` finds it (the test kit's lookup)."""
+    from rubberfric_ros.testing.processes import installed_executable
+    return installed_executable(name)
 
 
 def child_env(domain_id: Optional[int] = None, **extra: str) -> dict:
     """
-    Return the environment of a child process: localhost discovery and our own domain id.
+    Return the environment of a child process: the test kit's (localhost, our domain id).
 
-    ``PYTHONPATH`` puts the work tree first, so the installed console scripts run the code
-    under test rather than the copy ``make setup`` last installed.
+    ``PYTHONPATH`` puts the work tree first, so the installed executables run the code under
+    test rather than the copy ``make setup`` last installed.
     """
-    env = dict(os.environ)
-    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    if domain_id is not None:
-        env['ROS_DOMAIN_ID'] = str(domain_id)
-    env.setdefault('ROS_DOMAIN_ID', os.environ.get('RUBBERFRIC_TEST_DOMAIN', '150'))
+    from rubberfric_ros.testing.processes import child_environment
+    if domain_id is None:
+        domain_id = int(os.environ.get('ROS_DOMAIN_ID')
+                        or os.environ.get('RUBBERFRIC_TEST_DOMAIN', '150'))
+    env = child_environment(domain_id)
     env['PYTHONPATH'] = os.pathsep.join(
         [str(REPO_ROOT)] + [p for p in env.get('PYTHONPATH', '').split(os.pathsep) if p])
     env.setdefault('MPLBACKEND', 'Agg')
@@ -138,93 +134,6 @@ def mcap_file(bag: Path) -> Path:
     files = sorted(bag.glob('*.mcap'))
     assert len(files) == 1, files
     return files[0]
-
-
-class NodeHarness:
-    """
-    The estimator node in-process, driven by calling its subscription callbacks directly.
-
-    The callbacks are found through the node's public ``subscriptions`` (by topic name) and
-    what it publishes is captured by wrapping ``rclpy.publisher.Publisher.publish`` for the
-    lifetime of the harness, so the tests depend on the node's topics, not on its private
-    attribute names. Publishers of other nodes are not affected.
-    """
-
-    def __init__(self, parameters: Optional[dict] = None, name: str = 'estimator',
-                 forward: bool = False) -> None:
-        """
-        Create a context and an EstimatorNode with ``parameters`` (ROS names).
-
-        ``forward``: also hand each captured message to the middleware (off by default: the
-        in-process tests look only at what the node asked to publish, and serialising tens
-        of thousands of messages for nobody would only cost time).
-        """
-        import rclpy
-        from rclpy.parameter import Parameter
-        from rclpy.publisher import Publisher
-        from rclpy.serialization import deserialize_message
-        from rubberfric_ros.node.estimator_node import EstimatorNode
-
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        overrides = [Parameter(k, value=v) for k, v in (parameters or {}).items()]
-        self.node = EstimatorNode(name, context=self.context, parameter_overrides=overrides)
-        self.published: list[tuple[str, object]] = []
-        self._original = Publisher.publish
-        mine = {id(p) for p in self.node.publishers}
-        captured = self.published
-        original = self._original
-
-        def publish(publisher, msg):
-            if id(publisher) not in mine:
-                return original(publisher, msg)
-            # The node publishes its cycle outputs as serialised CDR: read them back.
-            captured.append((publisher.topic_name, msg if not isinstance(msg, bytes)
-                             else deserialize_message(msg, publisher.msg_type)))
-            if forward:
-                original(publisher, msg)
-
-        Publisher.publish = publish
-        self.callbacks = {s.topic_name.rsplit('/', 1)[-1]: s.callback
-                          for s in self.node.subscriptions}
-
-    def send(self, topic: str, msg) -> list[tuple[str, object]]:
-        """
-        Call the callback of ``topic`` (relative name) with ``msg``; return what it sent.
-
-        A wheel speed's cycle is then completed at once (``node.flush()``, what the node's
-        flush timer does when the inputs stop): a cycle may wait for the velocity sample after
-        its stamp, which these tests, feeding one message at a time, do not send.
-        """
-        start = len(self.published)
-        self.callbacks[topic](msg)
-        if topic == 'wheel_speed':
-            self.node.flush()
-        out = self.published[start:]
-        # Keep memory flat over tens of thousands of messages: the tests look at each batch.
-        del self.published[start:]
-        return out
-
-    def diagnostic_status(self):
-        """Publish the node's diagnostics once; return its (single) DiagnosticStatus."""
-        start = len(self.published)
-        self.node.publish_diagnostics()
-        arrays = [m for t, m in self.published[start:] if t == '/diagnostics']
-        del self.published[start:]
-        assert arrays, 'publish_diagnostics published nothing on /diagnostics'
-        (status,) = arrays[-1].status
-        return status
-
-    def diagnostics(self) -> dict[str, str]:
-        """Publish the node's diagnostics once; return the key/values it published."""
-        return {kv.key: kv.value for kv in self.diagnostic_status().values}
-
-    def close(self) -> None:
-        """Restore Publisher.publish, destroy the node and shut the context down."""
-        from rclpy.publisher import Publisher
-        Publisher.publish = self._original
-        self.node.destroy_node()
-        self.context.try_shutdown()
 
 
 def rejected_counts(values: dict[str, str]) -> dict[str, int]:

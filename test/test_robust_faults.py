@@ -37,12 +37,12 @@ import time
 
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import TwistStamped
-from node_helpers import answered
+from node_helpers import answered, NodeHarness
 import pytest
 import rclpy
 import rclpy.executors
 from rclpy.parameter import Parameter
-from robust_helpers import child_env, console_script, NodeHarness, wheel_bag
+from robust_helpers import child_env, console_script, wheel_bag
 from rubberfric_msgs.msg import FrictionEstimate
 from sensor_msgs.msg import JointState
 

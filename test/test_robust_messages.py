@@ -53,10 +53,11 @@ import random
 
 from geometry_msgs.msg import TwistStamped
 from hypothesis import given, HealthCheck, settings, strategies as st
+from node_helpers import NodeHarness
 import numpy as np
 import pytest
 import rclpy
-from robust_helpers import NodeHarness, rejected_counts
+from robust_helpers import rejected_counts
 from rubberfric_msgs.msg import FrictionEstimate, TreadDeformation
 from sensor_msgs.msg import JointState
 

@@ -29,6 +29,7 @@ import subprocess
 import sys
 import threading
 import time
+from typing import Optional
 
 __all__ = ['Children', 'child_environment', 'installed_executable', 'queue_parameters',
            'wait_for_line', 'QUEUE_DEPTH']
@@ -60,12 +61,17 @@ def installed_executable(name: str) -> str:
     return str(path)
 
 
-def child_environment(domain_id: int, log_dir: Path) -> dict:
-    """Return the environment of every child: localhost discovery, our domain, a log folder."""
+def child_environment(domain_id: int, log_dir: Optional[Path] = None) -> dict:
+    """
+    Return the environment of every child: localhost discovery, our domain, a log folder.
+
+    ``log_dir`` None keeps the caller's ``ROS_LOG_DIR``.
+    """
     env = dict(os.environ)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     env['ROS_DOMAIN_ID'] = str(domain_id)
-    env['ROS_LOG_DIR'] = str(log_dir)
+    if log_dir is not None:
+        env['ROS_LOG_DIR'] = str(log_dir)
     env.setdefault('AMENT_PREFIX_PATH', sys.prefix)
     env.setdefault('PYTHONUNBUFFERED', '1')
     return env
