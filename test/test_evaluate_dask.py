@@ -33,7 +33,8 @@ import pytest
 from rubberfric_ros.analysis import batch
 
 BAGS = REPO_ROOT / 'bags'
-NAMES = ('braking', 'cornering', 'low_mu_patch')
+# Two good bags, one per worker, and a corrupt one.
+NAMES = ('braking', 'cornering')
 
 
 def _cli(*args):
@@ -43,7 +44,7 @@ def _cli(*args):
 
 @pytest.fixture(scope='module')
 def bags(tmp_path_factory):
-    """Return the bag arguments: three bundled bags and a truncated copy of one."""
+    """Return the bag arguments: two bundled bags and a truncated copy of one."""
     root = tmp_path_factory.mktemp('bags')
     corrupt = root / 'corrupt'
     shutil.copytree(BAGS / 'braking', corrupt)
