@@ -33,6 +33,10 @@ default:
   passes_gated_max: 0.15      # share of tread passes a filter gate rejected (bundled <= 0.06)
   passes_refused_max: 0.05    # share of tread passes refused as invalid (bundled 0)
   cycles_refused_max: 0.01    # share of cycles refused for stale or invalid inputs (bundled 0)
+  # The vehicle's load law (the four loads against m g, with vehicle_mass): a vehicle_mass 1.5
+  # times the car's has every round rejected (NIS about 80) and learns nothing.
+  load_law_nis_max: 3.0       # mean NIS of its rounds (bundled 0.09-0.20: cautious)
+  load_law_gated_max: 0.2     # share of rounds rejected (bundled 0)
   # calibration_drift_max: not set. Over a whole bag it is the learning itself (bundled bags
   # 0.05-0.20: the load-law exponent learned from 0); a drive started from a saved calibration
   # is where a limit means something (a real change of the tire or the car).

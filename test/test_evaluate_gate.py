@@ -41,7 +41,8 @@ GATE = REPO_ROOT / 'config' / 'gate.yaml'
 TIRES = ('fl', 'fr', 'rl', 'rr')
 HEALTH_LIMITS = ('load_nis_max', 'load_nis_min', 'load_nis_above_max', 'mu_nis_max',
                  'mu_nis_above_max', 'tread_force_rms_percent', 'passes_gated_max',
-                 'passes_refused_max', 'cycles_refused_max')
+                 'passes_refused_max', 'cycles_refused_max', 'load_law_nis_max',
+                 'load_law_gated_max')
 
 
 def _cli(*args):
@@ -259,6 +260,13 @@ def faulty(tmp_path_factory):
             data['/**/estimator']['ros__parameters'][tire][path[0]] *= factor
         (root / name / 'vehicle.yaml').write_text(yaml.safe_dump(data))
         bags[name] = root / name
+    # A vehicle_mass half again the car's (the weight of the car with its fuel and driver
+    # mistaken for a loaded one).
+    shutil.copytree(source, root / 'mass')
+    data = yaml.safe_load((root / 'mass' / 'vehicle.yaml').read_text())
+    data['/**/estimator']['ros__parameters']['vehicle_mass'] *= 1.5
+    (root / 'mass' / 'vehicle.yaml').write_text(yaml.safe_dump(data))
+    bags['mass'] = root / 'mass'
     result = _cli(*(str(p) for p in bags.values()), '--out', str(root / 'out'), '--gate',
                   str(GATE), '--json')
     assert result.returncode == 1, result.stderr
@@ -290,18 +298,26 @@ def test_a_wrong_effective_radius_fails_without_ground_truth(faulty):
         assert 'tread_force_rms_percent' in faulty['radius'][tire], tire
 
 
-def test_a_doubled_vertical_stiffness_fails_only_against_ground_truth(faulty):
+def test_a_wrong_vehicle_mass_fails_without_ground_truth(faulty):
+    """Every round of the load law is rejected: it learns nothing, and the gate says so."""
+    for tire in TIRES:
+        assert {'load_law_gated_max', 'load_law_nis_max'} <= set(faulty['mass'][tire]), tire
+
+
+def test_a_doubled_vertical_stiffness_is_seen_by_the_vehicle_alone(faulty):
     """
-    A load law twice too stiff is a consistent bias: no health figure sees it.
+    A load law twice too stiff is a consistent bias each tire's own figures cannot see.
 
     Fz doubles, the fused friction level halves, and their product (the force the patch can
     carry) stays: tread and model forces agree and the load filter's innovations are as
-    before. Only the ground truth (or, in version 0.3, the vehicle's mass) shows it.
+    before. The four loads then add to twice the weight: the load law's rounds against
+    ``vehicle_mass`` are rejected, and without ground truth only they fail.
     """
+    vehicle = {'load_law_nis_max', 'load_law_gated_max'}
     for tire in TIRES:
-        missed = faulty['stiffness'][tire]
+        missed = set(faulty['stiffness'][tire])
         assert 'load_rms_percent' in missed, tire
-        assert not set(missed) & set(HEALTH_LIMITS), missed
+        assert vehicle <= missed and not (missed - vehicle) & set(HEALTH_LIMITS), missed
 
 
 def test_a_drive_without_ground_truth_is_judged_on_health_alone(tmp_path):

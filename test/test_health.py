@@ -97,6 +97,24 @@ def test_updates_without_a_prediction_are_not_judged_and_gated_passes_count_once
     assert f.load_gated == 1.0 and f.mu_gated == 0.5 and f.load_updates == 1
 
 
+def test_load_law_rounds_have_figures_of_their_own_and_gate_no_pass():
+    """A rejected round of the vehicle's load law is not a gated pass of the tire."""
+    health = TireHealth()
+    assert health.figures().load_law_rounds == 0
+    assert math.isnan(health.figures().load_law_gated)
+    health.tread_pass(0.2, 0)
+    health.innovation('load', 0.2, 0.1, 1.0, False)
+    # NIS 9 (gated at 2 sigma, say) and 1: mean 5, half gated; 0.2 shares the pass's stamp.
+    health.innovation('law', 0.2, 300.0, 1e4, True)
+    health.innovation('law', 0.4, 100.0, 1e4, False)
+    f = health.figures()
+    assert f.passes_gated == 0.0 and f.load_updates == 1
+    assert f.load_law_rounds == 2 and f.load_law_gated == 0.5
+    assert f.load_law_nis_mean == pytest.approx(5.0, rel=1e-12)
+    assert (f.load_law_nis_low, f.load_law_nis_high) == pytest.approx(nis_bounds(2), rel=1e-12)
+    assert f.load_law_nis_above == 0.5
+
+
 def test_tread_force_against_the_model_cycle_at_the_pass():
     health = TireHealth()
     health.cycle(1.000, 0, 100.0, 0.0, 4000.0)

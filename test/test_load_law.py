@@ -155,6 +155,39 @@ def test_rounds_do_not_depend_on_the_order_the_tires_arrive_in():
     np.testing.assert_allclose(a.x, b.x, rtol=1e-9, atol=1e-12)
 
 
+def test_every_judged_round_is_reported_and_a_wrong_mass_is_rejected_round_after_round():
+    """
+    The observer sees each round (innovation, its variance, gated) as the filter judged it.
+
+    With the right mass the rounds are accepted and their NIS is near or below 1 (the heave
+    noise is measured from them); configured 1.5 times the car's, every round is rejected
+    (the loads sum to 2/3 of the m g expected) and nothing is learned: only the reported
+    rounds say so.
+    """
+    for factor in (1.0, 1.5):
+        law = VehicleLoadLaw(TIRES, REFERENCES, MASS * factor)
+        seen = []
+        law.innovation_observer = lambda *round_: seen.append(round_)
+        drive(law, 0.1, seconds=10.0)
+        assert len(seen) == law.rounds['accepted'] + law.rounds['rejected'] > 40
+        stamps = [r[0] for r in seen]
+        assert stamps == sorted(stamps)
+        assert all(variance > 0.0 for _, _, variance, _ in seen)
+        # Gated exactly when |innovation| exceeds the gate in standard deviations.
+        for _, innovation, variance, gated in seen:
+            assert gated == (innovation * innovation > law.gate ** 2 * variance)
+        nis = np.array([i * i / v for _, i, v, _ in seen])
+        if factor == 1.0:
+            assert law.rounds['rejected'] == 0 and nis.mean() < 2.0
+        else:
+            assert law.rounds['accepted'] == 0 and np.all(nis > law.gate ** 2)
+            # The innovation is the missing third of the configured weight, m g / 3 of it.
+            weight = MASS * factor * GRAVITY
+            median = np.median([i for _, i, _, _ in seen])
+            assert median == pytest.approx(weight / 3.0, rel=0.05)
+            assert law.mass_estimate()[0] == MASS * factor
+
+
 def test_bad_arguments_are_refused():
     with pytest.raises(ValueError):
         VehicleLoadLaw(TIRES, REFERENCES, 0.0)

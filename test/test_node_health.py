@@ -78,6 +78,11 @@ def test_health_diagnostics_equal_the_offline_figures_and_restart_each_period(bu
             # The learned calibration's drift over the period (here the whole bag), as offline.
             assert math.isfinite(h.calibration_drift), tire
             assert values['health.calibration_drift'] == _shown(h.calibration_drift, 4), tire
+            # The vehicle's load law (vehicle_mass is set in vehicle.yaml): rounds as offline.
+            assert h.load_law_rounds > 10 and values['health.load_law_nis.rounds'] == \
+                str(h.load_law_rounds), tire
+            assert values['health.load_law_nis.mean'] == _shown(h.load_law_nis_mean, 3), tire
+            assert values['health.load_law_nis.gated_share'] == _shown(h.load_law_gated, 3)
         node.node.publish_diagnostics()
         values = {kv.key: kv.value for kv in node.node.diagnostics('fl').values}
         assert values['health.load_nis.updates'] == '0'

@@ -59,6 +59,7 @@ _NO_PASSES = 'no tread pass in the bag'
 _NO_LOAD = 'no load filter update (no tread pass with a contact length)'
 _NO_SLIDING = _QUIET + 'no sliding cycle to judge the friction level'
 _NO_LEVEL_UPDATE = _QUIET + 'no friction-level update (no pass with a sliding part)'
+_NO_LAW = _QUIET + 'no load-law round (vehicle_mass 0, or a node of one tire)'
 
 
 def _accuracy(field: str, why: str = NO_TRUTH) -> Callable:
@@ -130,6 +131,11 @@ LIMITS: dict[str, Limit] = {
                                 'share of cycles refused (stale or invalid inputs)'),
     'calibration_drift_max': Limit('max', _health('calibration_drift', 'no learned calibration'),
                                    'largest relative change of a learned calibration value'),
+    'load_law_nis_max': Limit('max', _health('load_law_nis_mean', _NO_LAW),
+                              'mean NIS of the load-law rounds (the four loads against m g)'),
+    'load_law_gated_max': Limit('max', _health('load_law_gated', _NO_LAW),
+                                'share of load-law rounds the gate rejected (a wrong '
+                                'vehicle_mass rejects them all)'),
 }
 DEFAULT = 'default'
 

@@ -131,6 +131,8 @@ _HEALTH = (
     ('gated', lambda f: f.health.passes_gated, 7, 3),
     ('refused p/c', None, 13, 3),
     ('drift', lambda f: f.health.calibration_drift, 7, 3),
+    ('NIS m g', lambda f: f.health.load_law_nis_mean, 9, 2),
+    ('gated', lambda f: f.health.load_law_gated, 7, 3),
 )
 
 

@@ -47,6 +47,9 @@ _KEYS = (
     ('health.passes.refused_share', 'passes_refused', 3),
     ('health.cycles.refused_share', 'cycles_refused', 4),
     ('health.calibration_drift', 'calibration_drift', 4),
+    ('health.load_law_nis.rounds', 'load_law_rounds', None),
+    ('health.load_law_nis.mean', 'load_law_nis_mean', 3),
+    ('health.load_law_nis.gated_share', 'load_law_gated', 3),
 )
 
 

@@ -105,7 +105,10 @@ class HealthFigures:
     stale or invalid inputs); ``tread_force_rms_percent`` the RMS of the (Fx, Fy) difference
     tread minus model over ``tread_force_passes`` passes, in % of the model's mean Fz;
     ``calibration_drift`` the largest relative change of a learned calibration value from
-    its first to its latest value (NaN until a learned calibration is fed).
+    its first to its latest value (NaN until a learned calibration is fed); ``load_law_*`` the
+    same NIS figures for the rounds of the vehicle's load law (the four loads against m g,
+    with ``vehicle_mass``; the same for every tire of the vehicle, no rounds without it):
+    a ``vehicle_mass`` far from the car's is a ``load_law_gated`` near 1.
     """
 
     cycles: int
@@ -130,6 +133,13 @@ class HealthFigures:
     tread_force_passes: int
     tread_force_rms_percent: float
     calibration_drift: float
+    load_law_rounds: int
+    load_law_nis_mean: float
+    load_law_nis_low: float
+    load_law_nis_high: float
+    load_law_nis_outside: float
+    load_law_nis_above: float
+    load_law_gated: float
 
     def as_dict(self) -> dict:
         """Return the figures as plain types."""
@@ -190,7 +200,7 @@ class TireHealth:
         self._passes_refused = 0
         self._passes_gated = 0
         self._gated_stamp = math.nan
-        self._nis = {'load': _Nis(), 'level': _Nis()}
+        self._nis = {'load': _Nis(), 'level': _Nis(), 'law': _Nis()}
         self._force_count = 0
         self._force_square = 0.0
         self._force_load = 0.0
@@ -240,15 +250,17 @@ class TireHealth:
     def innovation(self, kind: str, stamp: float, innovation: float, variance: float,
                    gated: bool) -> None:
         """
-        Take one filter update: ``kind`` 'load' or 'level', the innovation and its variance.
+        Take one filter update: ``kind`` 'load', 'level' or 'law', the innovation, its variance.
 
-        The signature of :attr:`TireEstimator.innovation_observer`; an update without a
-        prediction (NaN) or a variance that is not positive is not judged.
+        ``law`` is a round of the vehicle's load law. The signature of
+        :attr:`TireEstimator.innovation_observer`; an update without a prediction (NaN) or a
+        variance that is not positive is not judged. A rejected load-law round is no gated
+        pass of this tire.
         """
         if not (math.isfinite(innovation) and variance > 0.0 and math.isfinite(variance)):
             return
         self._nis[kind].add(innovation * innovation / variance, gated)
-        if gated and stamp != self._gated_stamp:
+        if gated and kind != 'law' and stamp != self._gated_stamp:
             # The load and level updates of one pass share its stamp: one gated pass.
             self._passes_gated += 1
             self._gated_stamp = stamp
@@ -287,4 +299,4 @@ class TireHealth:
         return HealthFigures(
             self._cycles, _share(self._cycles_refused, self._cycles), self._passes,
             _share(self._passes_refused, self._passes), _share(self._passes_gated, valid),
-            *load, *level, n, force, self._drift())
+            *load, *level, n, force, self._drift(), *self._nis['law'].figures())

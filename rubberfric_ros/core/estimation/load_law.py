@@ -172,6 +172,10 @@ class VehicleLoadLaw:
     [s] between rounds, ``walk`` and ``mass_walk`` [1/sqrt(s)] the random walks, ``gate`` [-]
     the innovation gate in standard deviations; ``thetas`` the prior slopes (a saved
     calibration; 0 by default).
+
+    ``innovation_observer(stamp, innovation, variance, gated)``, when set, is called for every
+    round judged (accepted or rejected by the gate): a configured mass far from the real one
+    is rejected round after round and so learns nothing, which only these figures show.
     """
 
     def __init__(self, tires: Sequence[str], references: Sequence[float], mass: float,
@@ -202,6 +206,7 @@ class VehicleLoadLaw:
         self.walk = float(walk)
         self.mass_walk = float(mass_walk)
         self.gate = float(gate)
+        self.innovation_observer: Optional[Callable[[float, float, float, bool], None]] = None
         self.prior_thetas = np.zeros(len(self.tires)) if thetas is None \
             else np.asarray(thetas, dtype=float)
         self.schedules = {tire: LawSchedule(self.theta_prior_variance, theta)
@@ -311,7 +316,10 @@ class VehicleLoadLaw:
         s = predicted + self.heave
         if not (s > 0.0 and math.isfinite(s) and math.isfinite(innovation)):
             return False
-        if innovation * innovation > self.gate * self.gate * s:
+        gated = innovation * innovation > self.gate * self.gate * s
+        if self.innovation_observer is not None:
+            self.innovation_observer(stamp, float(innovation), float(s), bool(gated))
+        if gated:
             self.rounds['rejected'] += 1
             return False
         # The heave part of the noise is measured: the innovations' excess over what the state

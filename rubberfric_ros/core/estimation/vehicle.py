@@ -488,6 +488,14 @@ class VehicleEstimator:
         self.load_law: Optional[VehicleLoadLaw] = None
         self._attach_load_law()
 
+    def _law_innovation(self, stamp: float, innovation: float, variance: float,
+                        gated: bool) -> None:
+        """Hand a load-law round to every tire's innovation observer (kind ``'law'``)."""
+        for channel in self.channels.values():
+            observer = channel.estimator.innovation_observer
+            if observer is not None:
+                observer('law', stamp, innovation, variance, gated)
+
     def _attach_load_law(self) -> None:
         """Create the vehicle's load law and let each tire's passes feed it (mass and tires)."""
         for channel in self.channels.values():
@@ -502,6 +510,7 @@ class VehicleEstimator:
                              thetas=[ch.config.load_law_exponent
                                      for ch in self.channels.values()])
         self.load_law = law
+        law.innovation_observer = self._law_innovation
         for name, channel in self.channels.items():
             estimator = channel.estimator
             law.schedules[name] = estimator.law_schedule
