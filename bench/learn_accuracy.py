@@ -131,6 +131,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument('--out', default='/tmp/rubberfric_learn_bags')
     parser.add_argument('--quick', action='store_true')
+    parser.add_argument('--cases', nargs='+', metavar='NAME',
+                        help='run only these cases (names of the first column)')
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -138,6 +140,11 @@ def main(argv=None) -> int:
           'coverage mu | coverage Fx | coverage Fy |')
     print('|---|---|---|---|---|---|---|---|---|---|')
     cases = CASES[:2] if args.quick else CASES
+    if args.cases:
+        unknown = set(args.cases) - {case[0] for case in CASES}
+        if unknown:
+            parser.error(f'unknown case(s): {", ".join(sorted(unknown))}')
+        cases = tuple(case for case in CASES if case[0] in args.cases)
     laws = []
     for name, scenario, seed, duration, since, extra in cases:
         bag = synth(out, name, scenario, seed, extra, duration)

@@ -129,6 +129,14 @@
     mu_random_walk: 0.2
     # prior standard deviation of the relative bias the passes' friction shares (pressure shape, tread gain), times each pass's pressure leverage: a state of the friction filter, in mu_estimate_variance as far as the passes leave it unknown [-]; range [0, 1]
     mu_model_error: 0.04
+    # how the sliding friction a pass measures at its sliding speed falls from the static friction mu_estimate: none (no fall: the level is the sliding friction), generic (mu_s (1 - f v / (v + mu_fall_speed)), prior f = mu_fall) or heinrich_kluppel (the normalised Heinrich-Klueppel curve of the configured compound, prior f = 1 + mu_fall); used with sliding_friction constant; one of: none, generic, heinrich_kluppel
+    mu_fall_shape: 'generic'
+    # prior mean of the fall f of the sliding friction beyond the shape's own (generic: 0 = no fall known; heinrich_kluppel: the compound's own fall) [-]; range [-2, 2]
+    mu_fall: 0.0
+    # prior standard deviation of the fall f (a state of the friction filter, learned from passes at different sliding speeds) [-]; range [0, 5]
+    mu_fall_std: 0.3
+    # sliding speed v_f of the generic fall, where it reaches half its high-speed value [m/s]; range [0.01, 100]
+    mu_fall_speed: 1.0
     # innovation gate: a pass further than this many standard deviations from the fused level is rejected [-]; range [1, 100]
     mu_gate: 3.0
     # consecutive rejected passes that agree with each other and re-initialise the fused level (a real change of the road) [-]; range [1, 100]

@@ -474,7 +474,9 @@ def test_an_old_pass_falls_back_to_normal_load_and_says_so():
 
 
 def test_a_sliding_pass_sets_the_level_the_model_saturates_at():
-    config = EstimatorConfig(load_source='parameter', mu=1.0, mu_prior_std=0.5)
+    # No fall basis: the level is the sliding friction itself (test_fall.py has the fall).
+    config = EstimatorConfig(load_source='parameter', mu=1.0, mu_prior_std=0.5,
+                             mu_fall_shape='none')
     est = TireEstimator(config)
     est.tread(1.0, sliding_profile(config, 1962.0, 0.1, 0.6))
     # Full sliding: |Fx| = mu_peak Fz, and mu_peak is the fused level (about 0.6, not mu).
@@ -493,7 +495,8 @@ def test_a_sliding_pass_sets_the_level_the_model_saturates_at():
 
 @pytest.mark.parametrize('refusal', ['stale', 'future', 'missing', 'invalid', 'unreadable'])
 def test_a_refused_cycle_reports_the_load_and_level_the_filters_hold(refusal):
-    config = EstimatorConfig(mu=1.0, mu_prior_std=0.5, **WORLD)
+    # No fall basis: a pass before any cycle sets the level (with one, it needs a cycle).
+    config = EstimatorConfig(mu=1.0, mu_prior_std=0.5, mu_fall_shape='none', **WORLD)
     length = 0.15
 
     def after_pass():
@@ -543,7 +546,7 @@ def test_heinrich_kluppel_fuses_the_adhesion_part():
 
 
 def test_wrench_std_is_the_derivative_propagation_of_the_load_and_level_variances():
-    config = EstimatorConfig(pressure_exponent=3.0, **WORLD)
+    config = EstimatorConfig(pressure_exponent=3.0, mu_fall_shape='none', **WORLD)
     est = TireEstimator(config)
     est.tread(1.0, TreadProfile(0.14, 0.0025, 0.005, np.zeros(28), np.zeros(28), 0.0))
     result = est.cycle(1.01, omega(19.6), forward(20.0, 1.01, vy=-0.4))
@@ -606,7 +609,7 @@ def test_transient_slip_follows_the_exact_first_order_update():
 
 
 def test_reset_returns_the_filters_to_their_priors():
-    config = EstimatorConfig(mu=1.0, **WORLD)
+    config = EstimatorConfig(mu=1.0, mu_fall_shape='none', **WORLD)
     est = TireEstimator(config)
     est.tread(1.0, sliding_profile(config, chord_load(0.15), 0.15, 0.5))
     moved = est.cycle(1.01, omega(10.0), forward(20.0, 1.01))
@@ -641,7 +644,7 @@ def test_the_friction_variance_from_the_load_is_the_total_derivative_of_this_pas
     # mu = stress / p0 with p0 ~ Fz(l) / l: a contact-length error e moves p0 by
     # (dFz/dl / Fz - 1 / l) e, not dFz/dl / Fz e (Fz and l are one measurement, not two).
     config = EstimatorConfig(**WORLD).with_parameters(
-        {'mu_model_error': 0.0, 'mu_prior_std': 0.5, 'mu': 1.0})
+        {'mu_model_error': 0.0, 'mu_prior_std': 0.5, 'mu': 1.0, 'mu_fall_shape': 'none'})
     est = TireEstimator(config)
     est.cycle(0.999, omega(10.0), forward(20.0, 0.999))
     length = 0.15

@@ -50,8 +50,11 @@ import enum
 import math
 from typing import Optional
 
+import numpy as np
+
 from rubberfric_ros.core.estimation.covariance import wrench_covariance, WrenchCovariance
-from rubberfric_ros.core.estimation.filters import (BiasedLevelFilter, contact_length_load,
+from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
+from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
                                                     load_contact_length, load_slope, LoadFilter,
                                                     OffsetFilter, Verdict)
 from rubberfric_ros.core.estimation.kinematics import (slip_state_floats,
@@ -64,6 +67,7 @@ from rubberfric_ros.core.estimation.tread import (analyse_profile, CorrelationMo
 from rubberfric_ros.core.friction.flash import ThermalProperties
 from rubberfric_ros.core.friction.friction_table import FrictionTable
 from rubberfric_ros.core.friction.hysteresis import SinusoidSurface
+from rubberfric_ros.core.friction.speed_shape import sliding_speed_shape
 from rubberfric_ros.core.friction.viscoelastic import PayneFSLS
 from rubberfric_ros.core.friction.wlf import WLF
 from rubberfric_ros.core.tire.brush import combined_slip_floats, ContactPatch, sensitivity
@@ -103,8 +107,12 @@ _OFFSET_STEP = 0.005
 # Random walk of the shared relative bias of the passes' friction [1/sqrt(s)]: a tread that
 # warms up changes its modulus by some per cent over minutes.
 _BIAS_WALK = 0.002
+# Random walk of the fall of the sliding friction with sliding speed, relative to the level
+# [1/sqrt(s)]: slow (a tread warming up, a road getting wet), about 0.1 of f in 100 s.
+_FALL_WALK = 0.01
 _FRICTION_INPUTS = ('mu_source', 'mu', 'mu_adhesion', 'sliding_friction', 'mu_prior_std',
-                    'mu_random_walk', 'mu_model_error', 'mu_gate', 'mu_reinit_count')
+                    'mu_random_walk', 'mu_model_error', 'mu_gate', 'mu_reinit_count',
+                    'mu_fall_shape', 'mu_fall', 'mu_fall_std', 'mu_fall_speed')
 
 _DEFAULTS = {spec.name: spec.default for spec in PARAMETERS}
 # Inputs of the friction table: changing one of these rebuilds it, nothing else does.
@@ -174,6 +182,10 @@ class EstimatorConfig:
     mu_prior_std: float = _DEFAULTS['mu_prior_std']
     mu_random_walk: float = _DEFAULTS['mu_random_walk']
     mu_model_error: float = _DEFAULTS['mu_model_error']
+    mu_fall_shape: str = _DEFAULTS['mu_fall_shape']
+    mu_fall: float = _DEFAULTS['mu_fall']
+    mu_fall_std: float = _DEFAULTS['mu_fall_std']
+    mu_fall_speed: float = _DEFAULTS['mu_fall_speed']
     mu_gate: float = _DEFAULTS['mu_gate']
     mu_reinit_count: int = _DEFAULTS['mu_reinit_count']
     velocity_bias_std: float = _DEFAULTS['velocity_bias_std']
@@ -291,6 +303,29 @@ class EstimatorConfig:
     def mu_prior(self) -> float:
         """Return the prior of the fused friction level: mu, or mu_adhesion (HK) [-]."""
         return self.mu if self.sliding_friction == 'constant' else self.mu_adhesion
+
+    def fall_shape(self) -> FallShape:
+        """
+        Return the basis of the fall of the sliding friction with sliding speed (I12).
+
+        None with ``sliding_friction = heinrich_kluppel`` (mu_H carries the speed dependence,
+        I9) or ``mu_fall_shape = none``; the Heinrich-Klueppel basis is the configured
+        compound's normalised curve (adhesion part ``mu_adhesion``, flash temperature as
+        ``flash_heating``), normalised at the static speed.
+        """
+        if self.sliding_friction != 'constant' or self.mu_fall_shape == 'none':
+            return FallShape.none()
+        if self.mu_fall_shape == 'generic':
+            return FallShape.generic(self.mu_fall_speed)
+        flash = self.flash_heating != 'off'
+
+        def shape_of(speeds):
+            return sliding_speed_shape(
+                self.viscoelastic(), self.surface(), speeds, self.strain_amplitude,
+                self.normal_stress, STATIC_SPEED, self.mu_adhesion, self.temperature,
+                self.wlf(), flash, self.thermal(), self.flash_distance(),
+                self.flash_heating if flash else 'block').shape
+        return FallShape.heinrich_kluppel(shape_of)
 
     def flash_distance(self) -> float:
         """Return the sliding distance d of block heating [m] (0 means the contact length)."""
@@ -548,13 +583,16 @@ class TireEstimator:
             self.law_schedule = LawSchedule(config.load_law_exponent_std ** 2
                                             + config.load_law_tire_std ** 2,
                                             config.load_law_exponent)
-        if old is None or any(getattr(config, n) != getattr(old, n) for n in _FRICTION_INPUTS):
-            # The pressure model's error is a bias the passes share: a state of the filter.
-            self._friction = BiasedLevelFilter(config.mu_prior(), config.mu_prior_std ** 2,
-                                               config.mu_random_walk ** 2,
-                                               config.mu_model_error, _BIAS_WALK,
-                                               config.mu_gate, config.mu_reinit_count,
-                                               learn_bias=False)
+        if old is None or any(getattr(config, n) != getattr(old, n)
+                              for n in _FRICTION_INPUTS + _TABLE_INPUTS):
+            # The pressure model's error is a bias the passes share: a consider state of the
+            # filter; the fall with sliding speed is a state of its own (I12).
+            self._fall_shape = shape = config.fall_shape()
+            self._friction = FallingLevelFilter(
+                config.mu_prior(), config.mu_prior_std ** 2, config.mu_random_walk ** 2,
+                config.mu_model_error, _BIAS_WALK, config.mu_gate, config.mu_reinit_count,
+                shape.prior_fall + config.mu_fall if shape.active else 0.0,
+                config.mu_fall_std if shape.active else 0.0, _FALL_WALK)
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _OFFSET_INPUTS):
             self._offset = OffsetFilter(config.velocity_bias_std, config.velocity_bias_walk)
             self._cycle_inputs = deque(maxlen=_ACCELERATION_HISTORY)
@@ -631,11 +669,48 @@ class TireEstimator:
 
     def friction_bias(self) -> tuple[float, float]:
         """Return the relative bias b of the friction passes and its variance (NaN: none)."""
+        # The bias is a consider parameter (not learned): nothing to report.
+        return math.nan, math.nan
+
+    def friction_fall(self, stamp: float = math.inf) -> tuple[float, float, float, float]:
+        """
+        Return the learned (static level mu_s, its variance, fall f, its variance) at ``stamp``.
+
+        NaN where nothing is learned (``mu_source = parameter``, no pass yet; the fall also
+        without a fall basis, I12). ``f`` is the share of mu_s the basis's fall takes:
+        ``mu(v) = mu_s (1 - f h(v))``.
+        """
         self._apply_pending()
-        if self._config.mu_source == 'parameter' or self._friction.state.updates == 0 \
-                or not self._friction.learn_bias:
-            return math.nan, math.nan
-        return self._friction.bias()
+        if self._config.mu_source == 'parameter' or self._friction.state.updates == 0:
+            return math.nan, math.nan, math.nan, math.nan
+        stamp = min(stamp, self._friction.state.stamp) if math.isinf(stamp) else stamp
+        level, variance = self._friction.at(stamp)
+        if not (self._fall_shape.active and level > 0.0):
+            return level, variance, math.nan, math.nan
+        d, d_variance = self._friction.fall_at(stamp)
+        # f = d / mu_s to first order; the level's own share of the variance is small.
+        return level, variance, d / level, d_variance / (level * level)
+
+    def friction_at_speed(self, stamp: float, speeds) -> tuple:
+        """
+        Return (level, its variance, sliding friction, its variance) at sliding ``speeds``.
+
+        The level is the static friction mu_s (``friction_at``); the sliding friction the one
+        the brush model saturates at with ``sliding_friction = constant``, ``mu_s - d h(v)`` of
+        the friction filter at ``stamp`` (I12), without a fall basis the level itself, both
+        kept in the level's range; ``mu`` (variances NaN) for ``mu_source = parameter``.
+        ``speeds`` [m/s] a float or an array (the sliding friction alike): the one function the
+        per-cycle path calls.
+        """
+        c = self._config
+        if c.mu_source == 'parameter':
+            return c.mu_prior(), math.nan, c.mu_prior(), math.nan
+        level, variance, mu, mu_variance = self._friction.sliding_at(
+            stamp, self._fall_shape.basis(speeds))
+        level = min(max(level, _MU_RANGE[0]), _MU_RANGE[1])
+        if isinstance(mu, float):
+            return level, variance, min(max(mu, _MU_RANGE[0]), _MU_RANGE[1]), mu_variance
+        return level, variance, np.clip(mu, *_MU_RANGE), mu_variance
 
     def velocity_offset(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the estimated wheel-velocity offset (v_long, v_lat) [m/s] at ``stamp`` (I10)."""
@@ -774,10 +849,13 @@ class TireEstimator:
             kept.clear()
         kept.append((stamp, acceleration[0], acceleration[1]))
         fz, fz_variance, length, note = self.load_at(stamp, acceleration)
-        level, level_variance = self.friction_at(stamp)
+        # The published level is the static friction; the brush model saturates at the
+        # friction of this cycle's sliding speed (I12), and its variance is that one's.
+        level, level_variance, mu_slide, slide_variance = self.friction_at_speed(stamp, sliding)
         looked_up = self._table.lookup(sliding, c.strain_amplitude, c.temperature)
         mu_h = looked_up.mu_hysteresis
-        mu_slide = level if c.sliding_friction == 'constant' else level + mu_h
+        if c.sliding_friction != 'constant':
+            mu_slide = level + mu_h
         # Below the speed axis mu_H is flat (the quasi-static limit): only speeds above it count.
         clamped = looked_up.clamped and sliding > self._max_table_speed
         fallback = bool(note)
@@ -811,7 +889,7 @@ class TireEstimator:
         var_model = (c.force_model_error * fz) ** 2
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
-        cov = wrench_covariance(d, fz_variance, level_variance, var_model)
+        cov = wrench_covariance(d, fz_variance, slide_variance, var_model)
         stds = (math.sqrt(cov.fx_fx), math.sqrt(cov.fy_fy), math.sqrt(cov.mz_mz))
         # Every field known: built directly (this is the 1 kHz path).
         fields_ = _built(FrictionFields, FRICTION_FIELD_NAMES, (
@@ -823,7 +901,7 @@ class TireEstimator:
         kept = self._cycle_inputs
         if kept and stamp <= kept[-1][0]:
             kept.clear()
-        kept.append((stamp, raw, wheel_speed, patch, mu_slide, fx, fy, mu_h))
+        kept.append((stamp, raw, wheel_speed, patch, mu_slide, fx, fy, mu_h, sliding))
         wrench = _built(Wrench, _WRENCH_FIELD_NAMES, (fx, fy, fz, mz))
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
@@ -989,7 +1067,7 @@ class TireEstimator:
         inputs = self._cycle_at(stamp)
         if not self._offset.enabled or inputs is None or result.fx is None:
             return
-        cycle_stamp, raw, wheel_speed, patch, mu, fx, fy, _ = inputs
+        cycle_stamp, raw, wheel_speed, patch, mu, fx, fy = inputs[:7]
         if not 0.0 <= stamp - cycle_stamp <= _OFFSET_MAX_AGE:
             return
         b = self._offset.at(cycle_stamp)
@@ -1021,6 +1099,14 @@ class TireEstimator:
             return ''
         z = result.mu
         mu_h = 0.0
+        basis = 0.0
+        if self._fall_shape.active:
+            # The pass measures the sliding friction at the sliding speed of its cycle (I12).
+            inputs = self._cycle_at(stamp)
+            if inputs is None:
+                self._friction.predict(stamp)
+                return ''
+            basis = self._fall_shape.basis(inputs[8])
         if c.sliding_friction == 'heinrich_kluppel':
             inputs = self._cycle_at(stamp)
             mu_h = inputs[7] if inputs is not None else math.nan
@@ -1036,4 +1122,4 @@ class TireEstimator:
         # A pressure-shape error of a fraction of p0 biases mu by that times the leverage:
         # the bias state of the filter, shared by the passes, not noise of each.
         leverage = result.pressure_leverage if math.isfinite(result.pressure_leverage) else 1.0
-        return self._friction.update(stamp, z, variance, leverage).value
+        return self._friction.update(stamp, z, variance, leverage, basis).value

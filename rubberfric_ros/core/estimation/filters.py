@@ -47,6 +47,7 @@ import math
 from typing import Optional
 
 __all__ = ['LevelFilter', 'LevelState', 'BiasedLevelFilter', 'BiasedLevelState', 'Verdict',
+           'FallingLevelFilter', 'FallingLevelState',
            'LoadFilter', 'LoadState',
            'contact_length_load', 'load_contact_length', 'load_slope']
 
@@ -778,3 +779,247 @@ class BiasedLevelFilter(_StampedHistory):
             state.updates + 1, (), (1.0 - gain) * state.leverage + gain * leverage,
             (1.0 - gain) ** 2 * noise + gain * gain * r))
         return Verdict.ACCEPTED
+
+
+@dataclass(frozen=True)
+class FallingLevelState:
+    """
+    The falling level filter after an update at ``stamp`` [s].
+
+    ``value`` (mu_s, d): the static level and its fall d = f mu_s (units of the level);
+    ``weights`` the 2 x 2 covariance the gains are computed from (each pass allowed its share
+    of the bias), ``noise`` the exact 2 x 2 covariance of the estimate's noise part and
+    ``sensitivity`` (S_mu, S_d) its error per unit of the shared bias beta, whose variance is
+    ``bias_variance``; ``updates`` and ``run`` as in :class:`LevelState`.
+    """
+
+    stamp: float
+    value: tuple
+    weights: tuple
+    noise: tuple
+    sensitivity: tuple = (0.0, 0.0)
+    bias_variance: float = 0.0
+    updates: int = 0
+    run: tuple = ()
+
+
+class FallingLevelFilter(_StampedHistory):
+    """
+    Kalman filter of a static friction level, its fall with sliding speed and a shared bias.
+
+    A pass measures the sliding friction at its sliding speed v through a basis h(v)
+    (:mod:`.fall`): ``z = mu_s - h d + L beta + noise``, with the state (mu_s, d), d = f mu_s the
+    fall in units of the level, linear in the state. mu_s is a random walk (``process_noise``
+    q, variance bounded by the prior's) and d a slow one (``fall_walk`` [1/sqrt(s)], relative
+    to the level, bounded by its prior ``(fall_std mu)^2``), so a change of the tread or the
+    road is followed. The shared bias beta (pressure shape, gain) is a consider parameter as in
+    :class:`BiasedLevelFilter` with ``learn_bias`` False: the gains allow each pass its share
+    ``(L std(beta))^2``, the reported covariance is the exact one of the estimate with one bias
+    shared by all the passes, ``N + S S^T var(beta)``, N the noise part
+    ``N = A N A^T + K r K^T`` (A = I - K H) and S its sensitivity to beta, ``S = A S + K L``.
+
+    The prior of d is ``prior_fall`` f0 times the level, standard deviation ``fall_std`` times
+    the level; the first pass sets the scale of both (and of beta) from its own level. The
+    gate and the run that re-initialises the level are those of :class:`LevelFilter`, on the
+    level each pass implies (``z + h d``); a re-initialisation keeps the relative fall f.
+    With ``fall_std`` 0 and ``prior_fall`` 0 (or every h = 0) it is the biased level filter
+    with a consider bias, the same numbers.
+    """
+
+    def __init__(self, prior: float, prior_variance: float, process_noise: float,
+                 bias_std: float, bias_walk: float, gate: float, reinit_count: int,
+                 prior_fall: float = 0.0, fall_std: float = 0.0,
+                 fall_walk: float = 0.0) -> None:
+        """Create the filter at its prior."""
+        for name, value in (('prior_variance', prior_variance),
+                            ('process_noise', process_noise), ('bias_std', bias_std),
+                            ('bias_walk', bias_walk), ('gate', gate), ('fall_std', fall_std),
+                            ('fall_walk', fall_walk)):
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
+        if not prior_variance > 0.0:
+            raise ValueError(f'prior_variance must be > 0, got {prior_variance!r}')
+        if not math.isfinite(prior_fall):
+            raise ValueError(f'prior_fall must be finite, got {prior_fall!r}')
+        if not (isinstance(reinit_count, int) and reinit_count >= 1):
+            raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
+        self.prior = float(prior)
+        self.prior_variance = float(prior_variance)
+        self.process_noise = float(process_noise)
+        self.bias_std = float(bias_std)
+        self.bias_walk = float(bias_walk) ** 2
+        self.gate = float(gate)
+        self.reinit_count = reinit_count
+        self.prior_fall = float(prior_fall)
+        self.fall_std = float(fall_std)
+        self.fall_walk = float(fall_walk) ** 2
+        self.reset()
+
+    def reset(self) -> None:
+        """Return to the prior; forget every update."""
+        fall = (self.fall_std * self.prior) ** 2
+        prior = ((self.prior_variance, 0.0), (0.0, fall))
+        self._history: deque = deque([FallingLevelState(
+            -math.inf, (self.prior, self.prior_fall * self.prior), prior, prior, (0.0, 0.0),
+            (self.bias_std * self.prior) ** 2)], maxlen=_HISTORY)
+        _no_innovation(self)
+
+    def _grow(self, matrix: tuple, level: float, dt: float) -> tuple:
+        """Return a 2 x 2 covariance grown by the random walks over ``dt`` [s], bounded."""
+        (p00, p01), (_, p11) = matrix
+        if dt > 0.0:
+            if p00 < self.prior_variance and self.process_noise > 0.0:
+                p00 = min(self.prior_variance, p00 + self.process_noise * dt)
+            ceiling = (self.fall_std * level) ** 2
+            if p11 < ceiling and self.fall_walk > 0.0:
+                p11 = min(ceiling, p11 + self.fall_walk * level * level * dt)
+        return (p00, p01), (p01, p11)
+
+    def _predicted(self, state: FallingLevelState, stamp: float) -> FallingLevelState:
+        dt = max(0.0, stamp - state.stamp) if math.isfinite(state.stamp) else 0.0
+        if not dt > 0.0:
+            return state
+        mu = state.value[0]
+        bias = state.bias_variance
+        ceiling = (self.bias_std * mu) ** 2
+        if bias < ceiling and self.bias_walk > 0.0:
+            bias = min(ceiling, bias + self.bias_walk * mu ** 2 * dt)
+        return replace(state, stamp=stamp, weights=self._grow(state.weights, mu, dt),
+                       noise=self._grow(state.noise, mu, dt), bias_variance=bias)
+
+    def _covariance(self, state: FallingLevelState) -> tuple:
+        """Return the reported covariance (n00, n01, n11) of (mu_s, d) of a predicted state."""
+        if state.updates == 0:
+            (w00, w01), (_, w11) = state.weights
+            return w00, w01, w11
+        (n00, n01), (_, n11) = state.noise
+        s0, s1 = state.sensitivity
+        b = state.bias_variance
+        return n00 + s0 * s0 * b, n01 + s0 * s1 * b, n11 + s1 * s1 * b
+
+    def at(self, stamp: float) -> tuple[float, float]:
+        """Return (static level mu_s, its reported variance) at ``stamp`` [s]."""
+        state = self._predicted(self._state_at(stamp), stamp)
+        return state.value[0], self._covariance(state)[0]
+
+    def fall_at(self, stamp: float) -> tuple[float, float]:
+        """Return (d, its reported variance) at ``stamp`` [s]: the fall in units of the level."""
+        state = self._predicted(self._state_at(stamp), stamp)
+        return state.value[1], self._covariance(state)[2]
+
+    def sliding_at(self, stamp: float, basis: float) -> tuple[float, float, float, float]:
+        """
+        Return (mu_s, var mu_s, mu(v), var mu(v)) at ``stamp`` for a pass of basis h(v).
+
+        ``mu(v) = mu_s - h d`` is the sliding friction at the sliding speed of basis ``basis``.
+        """
+        state = self._predicted(self._state_at(stamp), stamp)
+        c00, c01, c11 = self._covariance(state)
+        mu, d = state.value
+        return mu, c00, mu - basis * d, c00 - 2.0 * basis * c01 + basis * basis * c11
+
+    def predict(self, stamp: float) -> None:
+        """Advance to ``stamp`` [s] without a measurement: the variances grow."""
+        state = self.state
+        if stamp > state.stamp:
+            self._history.append(self._predicted(state, stamp))
+
+    def update(self, stamp: float, z: float, variance: float, leverage: float = 1.0,
+               basis: float = 0.0) -> Verdict:
+        """
+        Take the sliding friction ``z`` of noise ``variance`` at basis ``basis`` h(v_s).
+
+        ``leverage`` L the pass's pressure leverage; a stamp earlier than the latest update's
+        is applied at the latest update's time.
+        """
+        state = self.state
+        stamp = max(stamp, state.stamp)
+        state = self._predicted(state, stamp)
+        if state.updates == 0 and math.isfinite(z) and z > 0.0:
+            # The bias and the fall are relative: their scale is the level's, which the first
+            # pass says better than the prior does.
+            fall = (self.fall_std * z) ** 2
+            (w00, _), _ = state.weights
+            (n00, _), _ = state.noise
+            state = replace(state, value=(state.value[0], self.prior_fall * z),
+                            weights=((w00, 0.0), (0.0, fall)),
+                            noise=((n00, 0.0), (0.0, fall)),
+                            bias_variance=(self.bias_std * z) ** 2)
+        if not math.isfinite(leverage):
+            leverage = 1.0
+        if not math.isfinite(basis):
+            basis = 0.0
+        mu, d = state.value
+        (w00, w01), (_, w11) = state.weights
+        r = max(0.0, variance)
+        share = leverage * leverage * state.bias_variance
+        h = basis
+        innovation = z - (mu - h * d)
+        a0 = w00 - h * w01
+        a1 = w01 - h * w11
+        s = a0 - h * a1 + r + share
+        gated = state.updates > 0 and innovation * innovation > self.gate * self.gate * s
+        _record(self, innovation, s, gated)
+        if not (s > 0.0 and math.isfinite(s) and math.isfinite(innovation)):
+            return Verdict.REJECTED
+        if state.updates == 0:
+            state = replace(state, noise=state.weights)
+        if gated:
+            return self._rejected(state, z, r, share, leverage, h)
+        k0, k1 = a0 / s, a1 / s
+        # A = I - K H with H = (1, -h).
+        g00, g01, g10, g11 = 1.0 - k0, k0 * h, -k1, 1.0 + k1 * h
+        # The gains' covariance by the Kalman form (I - K H) W; the noise part by Joseph's.
+        (w00, w01), (_, w11) = state.weights
+        weights = ((g00 * w00 + g01 * w01, g00 * w01 + g01 * w11),
+                   (g00 * w01 + g01 * w11, g10 * w01 + g11 * w11))
+        noise = _transformed((g00, g01, g10, g11), state.noise, r, (k0, k1))
+        s0, s1 = state.sensitivity
+        sensitivity = (g00 * s0 + g01 * s1 + k0 * leverage, g10 * s0 + g11 * s1 + k1 * leverage)
+        self._history.append(replace(
+            state, stamp=stamp, value=(mu + k0 * innovation, d + k1 * innovation),
+            weights=weights, noise=noise, sensitivity=sensitivity, updates=state.updates + 1,
+            run=()))
+        return Verdict.ACCEPTED
+
+    def _rejected(self, state: FallingLevelState, z: float, r: float, share: float,
+                  leverage: float, h: float) -> Verdict:
+        """Keep a rejected pass in the run; re-initialise mu_s from a consistent run."""
+        mu, d = state.value
+        w11 = state.weights[1][1]
+        run = _consistent_run(state.run + ((z + h * d, r + share + h * h * w11, r, leverage,
+                                            h),), self.gate)
+        if len(run) < self.reinit_count:
+            self._history.append(replace(state, run=run))
+            return Verdict.REJECTED
+        weights = [1.0 / max(entry[1], 1e-300) for entry in run]
+        total = sum(weights)
+        value = sum(w * entry[0] for w, entry in zip(weights, run)) / total
+        scale = value / mu if mu > 0.0 and value > 0.0 else 1.0
+        shares = [w / total for w in weights]
+        mean_h = sum(c * entry[4] for c, entry in zip(shares, run))
+        # The levels the run implies carry the fall's error at their mean basis.
+        w11 = w11 * scale * scale
+        n11 = state.noise[1][1] * scale * scale
+        s1 = state.sensitivity[1]
+        self._history.append(replace(
+            state, value=(value, d * scale),
+            weights=((min(1.0 / total + mean_h * mean_h * w11, self.prior_variance),
+                      mean_h * w11), (mean_h * w11, w11)),
+            noise=((sum(c * c * entry[2] for c, entry in zip(shares, run))
+                    + mean_h * mean_h * n11, mean_h * n11), (mean_h * n11, n11)),
+            sensitivity=(sum(c * entry[3] for c, entry in zip(shares, run)) + mean_h * s1, s1),
+            bias_variance=state.bias_variance * scale * scale, updates=state.updates + 1,
+            run=()))
+        return Verdict.REINITIALISED
+
+
+def _transformed(a: tuple, matrix: tuple, r: float, gain: tuple) -> tuple:
+    """Return ``A M A^T + r K K^T`` of 2 x 2 ``a`` = (a00, a01, a10, a11), symmetric ``M``."""
+    g00, g01, g10, g11 = a
+    (m00, m01), (_, m11) = matrix
+    k0, k1 = gain
+    n00 = g00 ** 2 * m00 + 2.0 * g00 * g01 * m01 + g01 ** 2 * m11 + k0 * k0 * r
+    n01 = g00 * g10 * m00 + (g00 * g11 + g01 * g10) * m01 + g01 * g11 * m11 + k0 * k1 * r
+    n11 = g10 ** 2 * m00 + 2.0 * g10 * g11 * m01 + g11 ** 2 * m11 + k1 * k1 * r
+    return (n00, n01), (n01, n11)

@@ -184,6 +184,20 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        "passes' friction shares (pressure shape, tread gain), times each pass's pressure "
        'leverage: a state of the friction filter, in mu_estimate_variance as far as the passes '
        'leave it unknown [-]', 'friction_level'),
+    _s('mu_fall_shape', 'generic', 'how the sliding friction a pass measures at its sliding speed '
+       'falls from the static friction mu_estimate: none (no fall: the level is the sliding '
+       'friction), generic (mu_s (1 - f v / (v + mu_fall_speed)), prior f = mu_fall) or '
+       'heinrich_kluppel (the normalised Heinrich-Klueppel curve of the configured compound, '
+       'prior f = 1 + mu_fall); used with sliding_friction constant', 'friction_level',
+       ('none', 'generic', 'heinrich_kluppel')),
+    _f('mu_fall', 0.0, -2.0, 2.0, 'prior mean of the fall f of the sliding friction beyond the '
+       "shape's own (generic: 0 = no fall known; heinrich_kluppel: the compound's own fall) [-]",
+       'friction_level'),
+    _f('mu_fall_std', 0.3, 0.0, 5.0, 'prior standard deviation of the fall f (a state of the '
+       'friction filter, learned from passes at different sliding speeds) [-]',
+       'friction_level'),
+    _f('mu_fall_speed', 1.0, 0.01, 100.0, 'sliding speed v_f of the generic fall, where it '
+       'reaches half its high-speed value [m/s]', 'friction_level'),
     _f('mu_gate', 3.0, 1.0, 100.0, 'innovation gate: a pass further than this many standard '
        'deviations from the fused level is rejected [-]', 'friction_level'),
     _i('mu_reinit_count', 2, 1, 100, 'consecutive rejected passes that agree with each other '
