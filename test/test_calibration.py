@@ -84,6 +84,8 @@ def test_the_calibrated_file_loads_and_starts_from_what_was_learned(world, calib
         assert config.load_law_tire_std == 0.0
         assert config.load_law_exponent != 0.0
         assert f'load_law_exponent: {config.load_law_exponent!r}' in text
+        # The learned fall of the sliding friction with sliding speed is the next prior.
+        assert f'mu_fall: {config.mu_fall!r}' in text and config.mu_fall_std < 0.3
         # What the user gave is kept: the one-point calibration and the geometry.
         assert config.normal_load == original.estimator().channels[tire].config.normal_load
     theta, variance = vehicle.load_law.thetas()[setup.tires[0]]
@@ -135,6 +137,12 @@ def test_calibrated_parameters_are_only_what_was_learned():
                          'load_law_tire_std': 0.0, 'load_transfer_x': -150.0,
                          'load_transfer_y': -200.0}
     assert out['rr'] == {} and out[None] == {'vehicle_mass': 1500.0}
+    # The fall is kept, the road's static level is not.
+    fall = calibrated_parameters({'fl': TireCalibration('fl', 1.0, 10, static_friction=0.9,
+                                                        static_friction_std=0.05,
+                                                        sliding_fall=0.12,
+                                                        sliding_fall_std=0.04)})
+    assert fall['fl'] == {'mu_fall': 0.12, 'mu_fall_std': 0.04}
     text = parameters_document('/estimator', {'vehicle_mass': 1400.0},
                                {'fl.normal_load': 4000.0, 'rr.normal_load': 3000.0,
                                 'lopez_pamies.mu1': 8e5}, ('fl', 'rr'), learned)

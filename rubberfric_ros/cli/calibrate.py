@@ -57,7 +57,9 @@ def _row(cal) -> str:
             f'{show(cal.static_load, cal.static_load_std, 0):>14}  '
             f'{show(cal.load_transfer_x, cal.load_transfer_x_std, 0):>12}  '
             f'{show(cal.load_transfer_y, cal.load_transfer_y_std, 0):>12}  '
-            f'{show(cal.tread_gain, cal.tread_gain_std, 3):>14}')
+            f'{show(cal.tread_gain, cal.tread_gain_std, 3):>14}  '
+            f'{show(cal.static_friction, cal.static_friction_std, 3):>14}  '
+            f'{show(cal.sliding_fall, cal.sliding_fall_std, 3):>14}')
 
 
 def run(args) -> int:
@@ -114,7 +116,8 @@ def run(args) -> int:
     partial.write_text(text, encoding='utf-8')
     partial.replace(out)
     sys.stdout.write(f'{"tire":6} {"passes":>7}  {"load-law slope":>16}  {"static Fz [N]":>14}  '
-                     f'{"c1 [N s2/m]":>12}  {"c2 [N s2/m]":>12}  {"tread gain":>14}\n')
+                     f'{"c1 [N s2/m]":>12}  {"c2 [N s2/m]":>12}  {"tread gain":>14}  '
+                     f'{"mu static":>14}  {"fall f":>14}\n')
     for cal in learned.values():
         sys.stdout.write(_row(cal) + '\n')
     mass = next(iter(learned.values())).vehicle_mass if learned else math.nan

@@ -18,9 +18,10 @@ The calibration a vehicle's estimators learned from the drive, and the parameter
 :func:`learned_calibration` reads, per tire, what the filters hold now (each value with its
 standard deviation; NaN for what is not learned): the vehicle mass and each tire's load-law
 slope (:mod:`.load_law`, with ``vehicle_mass``), the static load and the load transfer of the
-load filter, and the relative bias of the friction passes. :func:`calibrated_parameters`
-turns it into the parameters a node starts from (the slope, the transfer and the mass as the
-new priors, their standard deviations as the new prior widths), which
+load filter, the static friction level and the fall of the sliding friction with sliding
+speed (I12), and the relative bias of the friction passes. :func:`calibrated_parameters`
+turns it into the parameters a node starts from (the slope, the transfer, the fall and the
+mass as the new priors, their standard deviations as the new prior widths), which
 :func:`rubberfric_ros.support.calibration_file.parameters_document` writes as a parameters
 file in the ``vehicle.yaml`` layout. The node's ``~/save_calibration`` and ``rubberfric
 calibrate`` both call these, so a calibration saved live and one computed offline from the
@@ -66,6 +67,10 @@ class TireCalibration:
     effective_radius_std: float = _NAN
     relaxation_length: float = _NAN
     relaxation_length_std: float = _NAN
+    static_friction: float = _NAN
+    static_friction_std: float = _NAN
+    sliding_fall: float = _NAN
+    sliding_fall_std: float = _NAN
 
     def as_dict(self) -> dict:
         """Return the fields as a plain dict."""
@@ -109,6 +114,13 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
             # The friction passes read (1 + L b) too high: b is the tread's gain error as far
             # as it is one (the pressure shape's share is not told apart from it).
             values.update(tread_gain=1.0 + bias, tread_gain_std=_std(bias_variance))
+        level, level_variance, fall, fall_variance = estimator.friction_fall()
+        if math.isfinite(level):
+            values.update(static_friction=level, static_friction_std=_std(level_variance))
+        if math.isfinite(fall):
+            # Beyond the basis's own prior, as the parameter mu_fall reads it.
+            values.update(sliding_fall=fall - config.fall_shape().prior_fall,
+                          sliding_fall_std=_std(fall_variance))
         out[name] = TireCalibration(name, stamp, passes, **values)
     return out
 
@@ -119,7 +131,9 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
 
     Only learned values are written: the load-law slope (and its standard deviation, all of
     it the tire's own now: ``load_law_tire_std`` 0), the load transfer as the load filter's
-    prior, and ``vehicle_mass`` under the node (key ``None``) when it was learned.
+    prior, the fall of the sliding friction with sliding speed (``mu_fall``, ``mu_fall_std``:
+    the tread's; the static level is the road's and is not kept), and ``vehicle_mass`` under
+    the node (key ``None``) when it was learned.
     """
     out: dict = {}
     for name, cal in learned.items():
@@ -131,6 +145,10 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
         if math.isfinite(cal.load_transfer_x):
             own['load_transfer_x'] = float(cal.load_transfer_x)
             own['load_transfer_y'] = float(cal.load_transfer_y)
+        if math.isfinite(cal.sliding_fall):
+            # The fall is the tread's (the road's level is not: it is not kept).
+            own['mu_fall'] = float(min(max(cal.sliding_fall, -2.0), 2.0))
+            own['mu_fall_std'] = float(min(max(cal.sliding_fall_std, 1e-4), 5.0))
         out[name] = own
         if math.isfinite(cal.vehicle_mass):
             out[None] = {'vehicle_mass': float(cal.vehicle_mass)}

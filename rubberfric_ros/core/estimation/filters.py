@@ -822,6 +822,10 @@ class FallingLevelFilter(_StampedHistory):
     the level; the first pass sets the scale of both (and of beta) from its own level. The
     gate and the run that re-initialises the level are those of :class:`LevelFilter`, on the
     level each pass implies (``z + h d``); a re-initialisation keeps the relative fall f.
+    The static level is the passes' friction carried to zero sliding speed through the basis;
+    where the true fall has another form, that extrapolation is off by a share of the fall:
+    ``form_error`` e adds ``e^2 (d^2 + var d)`` to the reported variance of mu_s (not to the
+    friction at a pass's speed, where the passes pin the curve).
     With ``fall_std`` 0 and ``prior_fall`` 0 (or every h = 0) it is the biased level filter
     with a consider bias, the same numbers.
     """
@@ -829,12 +833,12 @@ class FallingLevelFilter(_StampedHistory):
     def __init__(self, prior: float, prior_variance: float, process_noise: float,
                  bias_std: float, bias_walk: float, gate: float, reinit_count: int,
                  prior_fall: float = 0.0, fall_std: float = 0.0,
-                 fall_walk: float = 0.0) -> None:
+                 fall_walk: float = 0.0, form_error: float = 0.0) -> None:
         """Create the filter at its prior."""
         for name, value in (('prior_variance', prior_variance),
                             ('process_noise', process_noise), ('bias_std', bias_std),
                             ('bias_walk', bias_walk), ('gate', gate), ('fall_std', fall_std),
-                            ('fall_walk', fall_walk)):
+                            ('fall_walk', fall_walk), ('form_error', form_error)):
             if not (math.isfinite(value) and value >= 0.0):
                 raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
         if not prior_variance > 0.0:
@@ -853,6 +857,7 @@ class FallingLevelFilter(_StampedHistory):
         self.prior_fall = float(prior_fall)
         self.fall_std = float(fall_std)
         self.fall_walk = float(fall_walk) ** 2
+        self.form_error = float(form_error)
         self.reset()
 
     def reset(self) -> None:
@@ -900,7 +905,14 @@ class FallingLevelFilter(_StampedHistory):
     def at(self, stamp: float) -> tuple[float, float]:
         """Return (static level mu_s, its reported variance) at ``stamp`` [s]."""
         state = self._predicted(self._state_at(stamp), stamp)
-        return state.value[0], self._covariance(state)[0]
+        return state.value[0], self._static_variance(state, self._covariance(state))
+
+    def _static_variance(self, state: FallingLevelState, covariance: tuple) -> float:
+        # mu_s is the passes' friction carried to zero sliding speed through the basis; where
+        # the true fall has another form, that extrapolation is off by a share of the fall
+        # (a consider term, zero without a fall).
+        d = state.value[1]
+        return covariance[0] + self.form_error ** 2 * (d * d + covariance[2])
 
     def fall_at(self, stamp: float) -> tuple[float, float]:
         """Return (d, its reported variance) at ``stamp`` [s]: the fall in units of the level."""
@@ -914,9 +926,10 @@ class FallingLevelFilter(_StampedHistory):
         ``mu(v) = mu_s - h d`` is the sliding friction at the sliding speed of basis ``basis``.
         """
         state = self._predicted(self._state_at(stamp), stamp)
-        c00, c01, c11 = self._covariance(state)
+        c00, c01, c11 = covariance = self._covariance(state)
         mu, d = state.value
-        return mu, c00, mu - basis * d, c00 - 2.0 * basis * c01 + basis * basis * c11
+        return (mu, self._static_variance(state, covariance), mu - basis * d,
+                c00 - 2.0 * basis * c01 + basis * basis * c11)
 
     def predict(self, stamp: float) -> None:
         """Advance to ``stamp`` [s] without a measurement: the variances grow."""
@@ -987,8 +1000,11 @@ class FallingLevelFilter(_StampedHistory):
         """Keep a rejected pass in the run; re-initialise mu_s from a consistent run."""
         mu, d = state.value
         w11 = state.weights[1][1]
-        run = _consistent_run(state.run + ((z + h * d, r + share + h * h * w11, r, leverage,
-                                            h),), self.gate)
+        # The level a pass implies at the relative fall held now (a road step keeps f).
+        keep = 1.0 - (d / mu if mu > 0.0 else 0.0) * h
+        keep = keep if keep > 0.0 else 1.0
+        run = _consistent_run(state.run + ((z / keep, (r + share) / (keep * keep)
+                                            + h * h * w11, r, leverage, h),), self.gate)
         if len(run) < self.reinit_count:
             self._history.append(replace(state, run=run))
             return Verdict.REJECTED
