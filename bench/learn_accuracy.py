@@ -79,9 +79,9 @@ def synth(out: Path, name: str, scenario: str, seed: int, extra: tuple,
     return bag
 
 
-def score(bag: Path, mass: bool, since: float) -> dict:
+def score(bag: Path, mass: bool, since: float, overrides: Optional[dict] = None) -> dict:
     """Return {tire: TireAccuracy} of one bag, with or without the vehicle mass."""
-    setup = vehicle_setup(bag / 'vehicle.yaml')
+    setup = with_overrides(vehicle_setup(bag / 'vehicle.yaml'), overrides)
     if not mass:
         setup = type(setup)(setup.path, setup.layout, setup.tires, setup.values, setup.nodes,
                             {k: {**v, 'vehicle_mass': 0.0} for k, v in setup.node.items()})
@@ -93,6 +93,25 @@ def score(bag: Path, mass: bool, since: float) -> dict:
     return accuracy_by_tire(table.filter(keep))
 
 
+def with_overrides(setup, overrides: Optional[dict]):
+    """Return ``setup`` with estimator parameters set alike on every tire."""
+    if not overrides:
+        return setup
+    values = dict(setup.values)
+    for tire in setup.tires:
+        for name, value in overrides.items():
+            values[f'{tire}.{name}' if tire else name] = value
+    return type(setup)(setup.path, setup.layout, setup.tires, values, setup.nodes, setup.node)
+
+
+def parse_override(text: str) -> tuple:
+    """Return (name, value) of NAME=VALUE, the value read as YAML (a number, a word)."""
+    name, sep, value = text.partition('=')
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f'expected NAME=VALUE, got {text!r}')
+    return name, yaml.safe_load(value)
+
+
 def truth_calibration(bag: Path) -> dict:
     """Return the world's own calibration truth written into the bag's metadata."""
     for line in (bag / 'metadata.yaml').read_text(encoding='utf-8').splitlines():
@@ -101,9 +120,9 @@ def truth_calibration(bag: Path) -> dict:
     return {}
 
 
-def load_law_rows(name: str, bag: Path) -> list[str]:
+def load_law_rows(name: str, bag: Path, overrides: Optional[dict] = None) -> list[str]:
     """Return table rows: the learned load law against the world's at 60 % and 140 % load."""
-    setup = vehicle_setup(bag / 'vehicle.yaml')
+    setup = with_overrides(vehicle_setup(bag / 'vehicle.yaml'), overrides)
     vehicle = setup.estimator()
     evaluate_bag(bag, setup, io.BytesIO(), io.BytesIO(), vehicle=vehicle)
     rows = []
@@ -133,6 +152,12 @@ def main(argv=None) -> int:
     parser.add_argument('--quick', action='store_true')
     parser.add_argument('--cases', nargs='+', metavar='NAME',
                         help='run only these cases (names of the first column)')
+    parser.add_argument('--set', dest='overrides', action='append', type=parse_override,
+                        default=[], metavar='NAME=VALUE',
+                        help='set an estimator parameter on every tire (repeatable), e.g. '
+                             'mu_fall_shape=none')
+    parser.add_argument('--no-load-law', action='store_true',
+                        help='leave out the learned load-law table (one run less per case)')
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -148,9 +173,11 @@ def main(argv=None) -> int:
     laws = []
     for name, scenario, seed, duration, since, extra in cases:
         bag = synth(out, name, scenario, seed, extra, duration)
-        laws.extend(load_law_rows(name, bag))
+        overrides = dict(args.overrides)
+        if not args.no_load_law:
+            laws.extend(load_law_rows(name, bag, overrides))
         for mass in (True, False):
-            for tire, a in score(bag, mass, since).items():
+            for tire, a in score(bag, mass, since, overrides).items():
                 mu_error = a.level_rms
                 print(f'| {name} | {"set" if mass else "0"} | {tire} | {a.force_pct:.2f} | '
                       f'{a.load_pct:.2f} | {mu_error:.3f} | {100 * a.coverage_load:.0f} | '

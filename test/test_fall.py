@@ -114,7 +114,7 @@ def test_zero_fall_is_the_biased_level_filter_number_for_number(passes, reinit):
 
 
 def _tanh_world(rng, n, mu_s=1.05, fall=0.12, speed=1.5, noise=0.01):
-    """Passes (stamp, z, r, v) of a tanh fall mu_s (1 - fall tanh(v / speed)): not a basis."""
+    """Return passes (stamp, z, r, v) of a tanh fall mu_s (1 - fall tanh(v / speed))."""
     v = rng.uniform(0.05, 3.0, n)
     z = mu_s * (1.0 - fall * np.tanh(v / speed)) + rng.normal(0.0, noise, n)
     return [(0.1 * (k + 1), float(z[k]), noise ** 2, float(v[k])) for k in range(n)]
@@ -162,16 +162,18 @@ def _falls(speed):
     }
 
 
+@pytest.mark.parametrize('top', [0.3, 1.0, 3.0])
 @pytest.mark.parametrize('speed', [1.5, 5.0, 15.0])
-def test_the_form_error_bounds_the_extrapolation_to_zero_speed(speed):
-    # Least squares of mu_s - d h(v) over 0.05-3 m/s to exact falls of other forms: mu_s is
-    # off by at most FORM_ERROR times the fitted fall (the consider term of the level).
-    v = np.linspace(0.05, 3.0, 200)
+def test_the_form_error_bounds_the_extrapolation_to_zero_speed(speed, top):
+    # Least squares of mu_s - d h(v) over 0.05 m/s to ``top`` to exact falls of other forms:
+    # mu_s is off by at most FORM_ERROR times the fitted fall at the passes' mean basis (the
+    # consider term of the level).
+    v = np.linspace(0.05, top, 200)
     h = FallShape.generic(1.0).basis(v)
     design = np.stack([np.ones_like(v), -h], axis=1)
     for name, g in _falls(speed).items():
         (mu_s, d), *_ = np.linalg.lstsq(design, g(v), rcond=None)
-        assert abs(mu_s - 1.0) <= FORM_ERROR * abs(d), name
+        assert abs(mu_s - 1.0) <= FORM_ERROR * abs(d) * np.mean(h), name
 
 
 def test_a_road_step_reinitialises_mu_s_and_keeps_the_relative_fall():

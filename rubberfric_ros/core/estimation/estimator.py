@@ -110,12 +110,13 @@ _BIAS_WALK = 0.002
 # Random walk of the fall of the sliding friction with sliding speed, relative to the level
 # [1/sqrt(s)]: slow (a tread warming up, a road getting wet), about 0.1 of f in 100 s.
 _FALL_WALK = 0.01
-# The share of the learned fall by which carrying the passes' friction to zero sliding speed
-# may be off when the true fall has another form than the basis: the generic basis fitted
-# over 0.05-3 m/s to Stribeck (exponents 1/2 to 2), exponential, tanh, logarithmic and
-# rational falls with characteristic speeds of 1.5-15 m/s misses mu_s by up to 0.30 of its
-# fitted fall (test/test_fall.py); a consider term of the reported variance of the level.
-_FALL_FORM_ERROR = 0.3
+# The share of the fall between zero and the passes' sliding speeds by which carrying their
+# friction to zero sliding speed may be off when the true fall has another form than the
+# basis: the generic basis fitted over 0.05 m/s to 0.3, 1 or 3 m/s to Stribeck (exponents 1/2
+# and 2), exponential, tanh, logarithmic and rational falls with characteristic speeds of
+# 1.5-15 m/s misses mu_s by up to 0.9 of its fitted fall at the passes' mean basis
+# (test/test_fall.py): the extrapolation knows mu_s to about that fall.
+_FALL_FORM_ERROR = 1.0
 _FRICTION_INPUTS = ('mu_source', 'mu', 'mu_adhesion', 'sliding_friction', 'mu_prior_std',
                     'mu_random_walk', 'mu_model_error', 'mu_gate', 'mu_reinit_count',
                     'mu_fall_shape', 'mu_fall', 'mu_fall_std', 'mu_fall_speed')

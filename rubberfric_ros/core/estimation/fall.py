@@ -128,4 +128,3 @@ class FallShape:
             # Below the static speed the friction is the static one (h = 0 at v = 0).
             h = np.where(v < STATIC_SPEED, h * v / STATIC_SPEED, h)
         return float(h) if scalar else h
-

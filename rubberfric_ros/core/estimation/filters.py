@@ -790,7 +790,8 @@ class FallingLevelState:
     ``weights`` the 2 x 2 covariance the gains are computed from (each pass allowed its share
     of the bias), ``noise`` the exact 2 x 2 covariance of the estimate's noise part and
     ``sensitivity`` (S_mu, S_d) its error per unit of the shared bias beta, whose variance is
-    ``bias_variance``; ``updates`` and ``run`` as in :class:`LevelState`.
+    ``bias_variance``; ``updates`` and ``run`` as in :class:`LevelState`; ``basis`` the
+    estimate's own basis h, the passes' weighted mean (where the passes slide).
     """
 
     stamp: float
@@ -801,6 +802,7 @@ class FallingLevelState:
     bias_variance: float = 0.0
     updates: int = 0
     run: tuple = ()
+    basis: float = 0.0
 
 
 class FallingLevelFilter(_StampedHistory):
@@ -823,9 +825,10 @@ class FallingLevelFilter(_StampedHistory):
     gate and the run that re-initialises the level are those of :class:`LevelFilter`, on the
     level each pass implies (``z + h d``); a re-initialisation keeps the relative fall f.
     The static level is the passes' friction carried to zero sliding speed through the basis;
-    where the true fall has another form, that extrapolation is off by a share of the fall:
-    ``form_error`` e adds ``e^2 (d^2 + var d)`` to the reported variance of mu_s (not to the
-    friction at a pass's speed, where the passes pin the curve).
+    where the true fall has another form, that extrapolation is off by a share of the fall
+    between zero and the passes' speeds: ``form_error`` e adds ``(e d h_bar)^2`` to the
+    reported variance of mu_s, h_bar the estimate's own basis (the passes' mean, weighed as
+    the level weighs them), not to the friction at a pass's speed, where the passes pin it.
     With ``fall_std`` 0 and ``prior_fall`` 0 (or every h = 0) it is the biased level filter
     with a consider bias, the same numbers.
     """
@@ -910,9 +913,9 @@ class FallingLevelFilter(_StampedHistory):
     def _static_variance(self, state: FallingLevelState, covariance: tuple) -> float:
         # mu_s is the passes' friction carried to zero sliding speed through the basis; where
         # the true fall has another form, that extrapolation is off by a share of the fall
-        # (a consider term, zero without a fall).
-        d = state.value[1]
-        return covariance[0] + self.form_error ** 2 * (d * d + covariance[2])
+        # between zero and the passes' own speeds (a consider term, zero without a fall).
+        form = self.form_error * state.value[1] * state.basis
+        return covariance[0] + form * form
 
     def fall_at(self, stamp: float) -> tuple[float, float]:
         """Return (d, its reported variance) at ``stamp`` [s]: the fall in units of the level."""
@@ -992,7 +995,7 @@ class FallingLevelFilter(_StampedHistory):
         self._history.append(replace(
             state, stamp=stamp, value=(mu + k0 * innovation, d + k1 * innovation),
             weights=weights, noise=noise, sensitivity=sensitivity, updates=state.updates + 1,
-            run=()))
+            run=(), basis=g00 * state.basis + k0 * h))
         return Verdict.ACCEPTED
 
     def _rejected(self, state: FallingLevelState, z: float, r: float, share: float,
@@ -1026,7 +1029,7 @@ class FallingLevelFilter(_StampedHistory):
                     + mean_h * mean_h * n11, mean_h * n11), (mean_h * n11, n11)),
             sensitivity=(sum(c * entry[3] for c, entry in zip(shares, run)) + mean_h * s1, s1),
             bias_variance=state.bias_variance * scale * scale, updates=state.updates + 1,
-            run=()))
+            run=(), basis=mean_h))
         return Verdict.REINITIALISED
 
 
