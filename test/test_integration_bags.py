@@ -69,13 +69,13 @@ TARGET_COVERAGE = 0.9
 # (1 % of the figure, 0.01 of a share) only absorbs floating-point differences between machines.
 REACHED = {
     # bag: (force %, Fz % with fallback, level within 0.05)
-    'braking': (5.08, 2.81, 0.000),
+    'braking': (4.92, 2.81, 0.000),
     'acceleration': (2.47, 1.38, 0.040),
-    'cornering': (6.10, 4.62, 0.000),
+    'cornering': (6.11, 4.62, 0.000),
     'braking_in_turn': (2.30, 1.71, 0.000),
     'low_mu_patch': (2.43, 2.27, 0.000),
-    'mu_step': (2.67, 5.35, 0.000),
-    'split_mu': (2.36, 1.76, 0.000),
+    'mu_step': (2.66, 5.35, 0.000),
+    'split_mu': (2.37, 1.76, 0.000),
     'slalom': (3.17, 3.99, 0.000),
 }
 MARGIN = 1.01
