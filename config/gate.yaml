@@ -13,9 +13,9 @@
 # reached, not what is wanted: tighten them as the estimator improves.
 default:
   # Accuracy against ground truth.
-  force_rms_percent: 7.0      # RMS of the (Fx, Fy) error, % of mean true Fz (target 3; worst 6.10)
+  force_rms_percent: 7.0      # RMS of the (Fx, Fy) error, % of mean true Fz (target 3; worst 6.11)
   load_rms_percent: 6.2       # RMS of the Fz error once measured, % of mean true Fz (worst 5.38)
-  mu_error: 0.28              # mean |friction level - true road friction| while sliding (worst 0.24)
+  mu_error: 0.28              # mean |friction level - true road friction| while sliding (worst 0.23)
   # coverage_min: 0.90        # of Fz and the level together: Fz 0.96-1.0 on every tire, the level
   #                           # 0.12-1.0 (its shared bias is not learned yet); not set until it is
   # coverage_max: 0.99        # the contract's upper bound; not met: most Fz bands cover 100 %
