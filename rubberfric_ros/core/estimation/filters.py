@@ -883,32 +883,46 @@ class FallingLevelFilter(_StampedHistory):
                 p11 = min(ceiling, p11 + self.fall_walk * level * level * dt)
         return (p00, p01), (p01, p11)
 
-    def _predicted(self, state: FallingLevelState, stamp: float) -> FallingLevelState:
+    def _grown(self, state: FallingLevelState, stamp: float) -> tuple:
+        """Return (weights, noise, bias variance) of ``state`` predicted to ``stamp``."""
         dt = max(0.0, stamp - state.stamp) if math.isfinite(state.stamp) else 0.0
         if not dt > 0.0:
-            return state
+            return state.weights, state.noise, state.bias_variance
         mu = state.value[0]
         bias = state.bias_variance
         ceiling = (self.bias_std * mu) ** 2
         if bias < ceiling and self.bias_walk > 0.0:
             bias = min(ceiling, bias + self.bias_walk * mu ** 2 * dt)
-        return replace(state, stamp=stamp, weights=self._grow(state.weights, mu, dt),
-                       noise=self._grow(state.noise, mu, dt), bias_variance=bias)
+        return self._grow(state.weights, mu, dt), self._grow(state.noise, mu, dt), bias
 
-    def _covariance(self, state: FallingLevelState) -> tuple:
+    def _predicted(self, state: FallingLevelState, stamp: float) -> FallingLevelState:
+        dt = max(0.0, stamp - state.stamp) if math.isfinite(state.stamp) else 0.0
+        if not dt > 0.0:
+            return state
+        weights, noise, bias = self._grown(state, stamp)
+        return replace(state, stamp=stamp, weights=weights, noise=noise, bias_variance=bias)
+
+    def _covariance(self, state: FallingLevelState, grown: Optional[tuple] = None) -> tuple:
         """Return the reported covariance (n00, n01, n11) of (mu_s, d) of a predicted state."""
+        weights, noise, b = grown if grown is not None else (
+            state.weights, state.noise, state.bias_variance)
         if state.updates == 0:
-            (w00, w01), (_, w11) = state.weights
+            (w00, w01), (_, w11) = weights
             return w00, w01, w11
-        (n00, n01), (_, n11) = state.noise
+        (n00, n01), (_, n11) = noise
         s0, s1 = state.sensitivity
-        b = state.bias_variance
         return n00 + s0 * s0 * b, n01 + s0 * s1 * b, n11 + s1 * s1 * b
+
+    def _reported(self, stamp: float) -> tuple:
+        # The state at ``stamp`` and its reported covariance, without building a new state
+        # (this runs every cycle).
+        state = self._state_at(stamp)
+        return state, self._covariance(state, self._grown(state, stamp))
 
     def at(self, stamp: float) -> tuple[float, float]:
         """Return (static level mu_s, its reported variance) at ``stamp`` [s]."""
-        state = self._predicted(self._state_at(stamp), stamp)
-        return state.value[0], self._static_variance(state, self._covariance(state))
+        state, covariance = self._reported(stamp)
+        return state.value[0], self._static_variance(state, covariance)
 
     def _static_variance(self, state: FallingLevelState, covariance: tuple) -> float:
         # mu_s is the passes' friction carried to zero sliding speed through the basis; where
@@ -919,17 +933,18 @@ class FallingLevelFilter(_StampedHistory):
 
     def fall_at(self, stamp: float) -> tuple[float, float]:
         """Return (d, its reported variance) at ``stamp`` [s]: the fall in units of the level."""
-        state = self._predicted(self._state_at(stamp), stamp)
-        return state.value[1], self._covariance(state)[2]
+        state, covariance = self._reported(stamp)
+        return state.value[1], covariance[2]
 
-    def sliding_at(self, stamp: float, basis: float) -> tuple[float, float, float, float]:
+    def sliding_at(self, stamp: float, basis) -> tuple:
         """
         Return (mu_s, var mu_s, mu(v), var mu(v)) at ``stamp`` for a pass of basis h(v).
 
-        ``mu(v) = mu_s - h d`` is the sliding friction at the sliding speed of basis ``basis``.
+        ``mu(v) = mu_s - h d`` is the sliding friction at the sliding speed of basis ``basis``
+        (a float, or an array: the last two alike).
         """
-        state = self._predicted(self._state_at(stamp), stamp)
-        c00, c01, c11 = covariance = self._covariance(state)
+        state, covariance = self._reported(stamp)
+        c00, c01, c11 = covariance
         mu, d = state.value
         return (mu, self._static_variance(state, covariance), mu - basis * d,
                 c00 - 2.0 * basis * c01 + basis * basis * c11)
