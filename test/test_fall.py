@@ -284,3 +284,14 @@ def test_without_a_fall_basis_the_level_is_the_sliding_friction():
     assert slide == level
     assert level == pytest.approx(1.05 * (1.0 - 0.12 * math.tanh(2.0 / 1.5)), abs=0.01)
     assert math.isnan(est.friction_fall()[2])
+
+
+def test_a_table_input_restarts_the_level_only_with_the_heinrich_kluppel_basis():
+    for shape, restarts in (('generic', False), ('heinrich_kluppel', True)):
+        config = EstimatorConfig(mu_fall_shape=shape, **BASE)
+        est = _drive(config, lambda v: 0.8, [0.5] * 5)
+        moved = est.friction_fall()[0]
+        assert moved < 0.9
+        assert est.stage(config.with_parameters({'temperature': 300.0})) is None
+        est.cycle(1.0, 19.5 / 0.3, VelocitySample(1.0, 20.0, 0.0, 0.0))
+        assert math.isnan(est.friction_fall()[0]) == restarts, shape

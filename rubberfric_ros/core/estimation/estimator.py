@@ -590,8 +590,11 @@ class TireEstimator:
             self.law_schedule = LawSchedule(config.load_law_exponent_std ** 2
                                             + config.load_law_tire_std ** 2,
                                             config.load_law_exponent)
-        if old is None or any(getattr(config, n) != getattr(old, n)
-                              for n in _FRICTION_INPUTS + _TABLE_INPUTS):
+        # A Heinrich-Klueppel basis is the compound's curve: the table's inputs shape it too.
+        friction_inputs = _FRICTION_INPUTS + _TABLE_INPUTS + ('mu_adhesion',) \
+            if 'heinrich_kluppel' in (config.mu_fall_shape, getattr(old, 'mu_fall_shape', '')) \
+            else _FRICTION_INPUTS
+        if old is None or any(getattr(config, n) != getattr(old, n) for n in friction_inputs):
             # The pressure model's error is a bias the passes share: a consider state of the
             # filter; the fall with sliding speed is a state of its own (I12).
             self._fall_shape = shape = config.fall_shape()
