@@ -16,8 +16,9 @@
 Sliding-friction error and coverage on the bundled bags: constant, HK illustrative, HK measured.
 
 Each bag is re-estimated by ``rubberfric evaluate`` with its ``vehicle.yaml`` changed only in the
-sliding friction: ``constant`` (as shipped), ``hk_illustrative`` (``heinrich_kluppel`` with the
-default illustrative set and ``mu_adhesion`` 1.15) and ``hk_measured`` (``heinrich_kluppel`` with
+sliding friction: ``constant`` (as shipped), ``constant_no_fall`` (``mu_fall_shape: none``: no
+fall with sliding speed learned), ``hk_illustrative`` (``heinrich_kluppel`` with the default
+illustrative set and ``mu_adhesion`` 1.15) and ``hk_measured`` (``heinrich_kluppel`` with
 Lion & Kardelky's compound, matched at ``strain_amplitude`` 0.08, its assumed WLF and the derived
 ``mu_adhesion``, default 0.82). Scored over the OK cycles with a reference sample where some of
 the true patch slides, from 0.6 s after the road friction last stepped: the sliding friction the
@@ -48,7 +49,7 @@ sys.path.insert(0, str(ROOT))
 from rubberfric_ros.analysis.accuracy import _since_step, accuracy_by_tire, SETTLE  # noqa
 from rubberfric_ros.core.friction.viscoelastic import LionKardelkyConstants  # noqa: E402
 from rubberfric_ros.core.friction.wlf import WLF  # noqa: E402
-from rubberfric_ros.sim.realistic import SCENARIOS  # noqa: E402
+from rubberfric_ros.sim.realistic import BUNDLED  # noqa: E402
 import yaml  # noqa: E402
 
 TABLE1 = LionKardelkyConstants(1.86e6, 10.24e6, 421.0, 1.0, 0.449, 0.494, 51078.0, 0.89)
@@ -60,6 +61,8 @@ def configurations(mu_adhesion: float) -> dict:
     wlf = WLF.universal(283.15, 223.15)
     return {
         'constant': {},
+        # The estimator before the fall of friction with sliding speed was a state (I12).
+        'constant_no_fall': {'mu_fall_shape': 'none'},
         'hk_illustrative': {'sliding_friction': 'heinrich_kluppel', 'mu_adhesion': 1.15},
         'hk_measured': {
             'sliding_friction': 'heinrich_kluppel', 'mu_adhesion': mu_adhesion,
@@ -115,7 +118,7 @@ def pooled(results: dict, config: str, skip=()) -> dict:
 def main(argv=None) -> int:
     """Evaluate, score and print one JSON object."""
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    parser.add_argument('bags', nargs='*', default=list(SCENARIOS))
+    parser.add_argument('bags', nargs='*', default=list(BUNDLED))
     parser.add_argument('--mu-adhesion', type=float, default=0.82)
     parser.add_argument('--out', default='/tmp/rubberfric_compound_accuracy')
     args = parser.parse_args(argv)
