@@ -23,7 +23,12 @@ variance). Scored per tire by :mod:`rubberfric_ros.analysis.accuracy` over the c
 10 s on (2 s on the scenarios that slow the car down and cannot run longer than their
 default). Usage (repository root)::
 
-    .venv/bin/python bench/learn_accuracy.py [--out DIR] [--quick]
+    .venv/bin/python bench/learn_accuracy.py [--out DIR] [--quick] [--cases NAME...]
+        [--set NAME=VALUE ...] [--no-load-law]
+
+``--set`` changes an estimator parameter on every tire (``--set mu_fall_shape=none``: the
+level without its fall with sliding speed, docs/accuracy.md); ``--no-load-law`` leaves out the
+learned load-law table (one re-estimation less per case).
 
 The 18 s ``test_drive`` is the issue's drive: 10 s of ordinary driving, then a turn, braking in
 the turn and a friction step 1.0 -> 0.5. Synthesising a 20 s bag takes about a minute on one
