@@ -295,3 +295,25 @@ def test_a_table_input_restarts_the_level_only_with_the_heinrich_kluppel_basis()
         assert est.stage(config.with_parameters({'temperature': 300.0})) is None
         est.cycle(1.0, 19.5 / 0.3, VelocitySample(1.0, 20.0, 0.0, 0.0))
         assert math.isnan(est.friction_fall()[0]) == restarts, shape
+
+
+def test_the_fall_follows_a_change_of_the_tread():
+    # The fall doubles at 100 s (a tread warming up); with the estimator's slow random walk
+    # the learned fall reaches the new one within 2 sigma by 300 s and not within 2 sigma of
+    # the old one. The basis is the truth's here, so only the walk is tested.
+    from rubberfric_ros.core.estimation.estimator import _FALL_WALK
+    shape = FallShape.generic(1.0)
+    f = FallingLevelFilter(1.0, 0.3 ** 2, 0.2 ** 2, 0.0, 0.0, 3.0, 2, fall_std=0.3,
+                           fall_walk=_FALL_WALK)
+    rng = np.random.default_rng(5)
+    for k in range(3000):
+        stamp = 0.1 * (k + 1)
+        v = float(rng.uniform(0.05, 3.0))
+        fall = 0.1 if stamp < 100.0 else 0.2
+        z = 1.0 * (1.0 - fall * shape.basis(v)) + float(rng.normal(0.0, 0.01))
+        f.update(stamp, z, 1e-4, 1.0, shape.basis(v))
+        if k == 990:
+            d, var_d = f.fall_at(stamp)
+            assert abs(d - 0.1) <= 2.0 * math.sqrt(var_d)
+    d, var_d = f.fall_at(300.0)
+    assert abs(d - 0.2) <= 2.0 * math.sqrt(var_d) < abs(d - 0.1)
