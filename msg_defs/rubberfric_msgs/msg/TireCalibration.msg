@@ -24,3 +24,8 @@ float64 effective_radius        # rolling radius R_e learned in free rolling [m]
 float64 effective_radius_std    # [m]
 float64 relaxation_length       # relaxation length of transient slip [m]
 float64 relaxation_length_std   # [m]
+float64 static_friction         # friction level mu_s: the road's at zero sliding speed [-]
+float64 static_friction_std     # [-]
+# mu(v) = mu_s (1 - (f0 + sliding_fall) h(v)): h and f0 of mu_fall_shape (docs/models.md I12)
+float64 sliding_fall            # fall with sliding speed beyond f0, as mu_fall reads it [-]
+float64 sliding_fall_std        # [-]
