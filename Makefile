@@ -19,7 +19,10 @@ export AMENT_PREFIX_PATH := $(VENV_ABS)
 export CMAKE_PREFIX_PATH := $(VENV_ABS)
 export ROS_LOG_DIR ?= $(abspath build/ros_log)
 export MPLBACKEND := Agg
-export PYTHONDONTWRITEBYTECODE := 1
+# Bytecode (and pytest's rewritten test modules) cached under build/, not beside the sources:
+# the tree stays clean, and the test workers and the processes they start (which import the
+# work tree) stop recompiling the package every time.
+export PYTHONPYCACHEPREFIX := $(abspath build/pycache)
 
 # The ros-jazzy-* wheels pinned here are the cp311 builds, and their CMake files name Python 3.11:
 # another Python fails late and obscurely, so say so in one line first.
