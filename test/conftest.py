@@ -66,7 +66,7 @@ def _shared_folder(tmp_path_factory) -> Path:
 @pytest.fixture(scope='session')
 def bundled_offline(tmp_path_factory):
     """
-    Return ``get(name)``: the offline run of bundled bag ``name`` with its default parameters.
+    Return ``get(name, params='')``: the offline run of bundled bag ``name``.
 
     What ``evaluate_to_bytes`` returns (Parquet bytes of cycles and passes, the run), computed
     once per test run, whichever xdist worker asks first (a file lock makes the others wait):
@@ -81,13 +81,16 @@ def bundled_offline(tmp_path_factory):
     folder = _shared_folder(tmp_path_factory) / 'bundled-offline'
     folder.mkdir(exist_ok=True)
 
-    def get(name: str) -> dict:
-        path = folder / f'{name}.pickle'
-        with open(folder / f'{name}.lock', 'w') as lock:
+    def get(name: str, params: str = '') -> dict:
+        """``params``: a parameters file of the bag by name (default: the bag's default)."""
+        key = f'{name}-{params or "default"}'
+        path = folder / f'{key}.pickle'
+        with open(folder / f'{key}.lock', 'w') as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
             if not path.exists():
                 bag = REPO_ROOT / 'bags' / name
-                result = evaluate_to_bytes(str(bag), vehicle_setup(default_parameter_file(bag)))
+                setup = vehicle_setup(bag / params if params else default_parameter_file(bag))
+                result = evaluate_to_bytes(str(bag), setup)
                 staged = path.with_suffix('.partial')
                 staged.write_bytes(pickle.dumps(result))
                 staged.replace(path)

@@ -195,13 +195,12 @@ def test_a_parameters_file_without_an_estimator_is_one_clear_line(tmp_path):
 # -- One bag through the estimator --------------------------------------------------------------
 
 @pytest.fixture(scope='module')
-def evaluated():
+def evaluated(bundled_offline):
     """Return the run and both tables of one bundled bag evaluated in memory."""
-    setup = vehicle_setup(BAG / 'params.yaml')
-    cycles, passes = io.BytesIO(), io.BytesIO()
-    run = offline.evaluate_bag(BAG, setup, cycles, passes)
-    return (run, pq.read_table(io.BytesIO(cycles.getvalue())),
-            pq.read_table(io.BytesIO(passes.getvalue())))
+    # evaluate_to_bytes, shared per session with test_evaluate_parity's offline rows.
+    result = bundled_offline(BAG.name, 'params.yaml')
+    return (result['run'], pq.read_table(io.BytesIO(result['cycles'])),
+            pq.read_table(io.BytesIO(result['passes'])))
 
 
 def test_every_tire_has_one_row_per_wheel_speed_message_with_its_stamp(evaluated):

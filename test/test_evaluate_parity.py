@@ -196,14 +196,12 @@ def input_topics():
 
 
 @pytest.fixture(scope='module')
-def rows():
+def rows(bundled_offline):
     """Return the offline rows of the same bag, per tire: (cycles, passes) as dicts."""
-    setup = vehicle_setup(BAG / 'params.yaml')
-    cycles, passes = io.BytesIO(), io.BytesIO()
-    offline.evaluate_bag(BAG, setup, cycles, passes)
+    result = bundled_offline(BAG.name, 'params.yaml')
     out = {}
-    for name, sink in (('cycles', cycles), ('passes', passes)):
-        table = pq.read_table(io.BytesIO(sink.getvalue())).to_pylist()
+    for name in ('cycles', 'passes'):
+        table = pq.read_table(io.BytesIO(result[name])).to_pylist()
         for tire in TIRES:
             out.setdefault(tire, {})[name] = [r for r in table if r['tire'] == tire]
     frames = {t: vehicle_setup(BAG / 'params.yaml').estimator().channels[t].config.tire_frame
