@@ -15,10 +15,11 @@
 """
 The per-cycle float paths against the general code they stand in for, bit for bit.
 
-The node's cycle takes shortcuts that must not change a single output: the written-out Newton
-iteration of a two-term law, scipy's Gauss function called without its ufunc, results built
-without their dataclass __init__, and the slip kinematics as plain floats. Each is compared with
-the code it replaces on generated inputs and on the inputs of a real bag's cycles.
+The node's cycle takes shortcuts that must not change a single output: scipy's Gauss function
+called without its ufunc, results built without their dataclass __init__, and the slip
+kinematics as plain floats. Each is compared with the code it replaces on generated inputs and
+on the inputs of a real bag's cycles. The breakaway solve has one Newton kernel for a cycle and
+for a block of cycles: the block is compared with the cycle's floats (1e-12 relative).
 """
 
 import dataclasses
@@ -33,7 +34,7 @@ import pytest
 from rubberfric_ros.analysis import offline
 from rubberfric_ros.analysis.paramfile import default_parameter_file, vehicle_setup
 from rubberfric_ros.core.estimation import estimator, kinematics
-from rubberfric_ros.core.tire import brush
+from rubberfric_ros.core.tire import brush, gim
 from rubberfric_ros.core.tire.gim import ContactPatch
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
 from scipy.special import hyp2f1
@@ -48,15 +49,6 @@ materials = st.builds(LopezPamies, st.floats(1e4, 2e6), st.floats(1.0, 5e5),
 def _same(a, b) -> bool:
     """Return whether two floats are identical (NaN equal to NaN)."""
     return a == b or (a != a and b != b)
-
-
-def _generic_u(material, c, q, n, u_lin):
-    """Return _solve_u_scalar_n's root through the general Newton loop (_newton_u_n)."""
-    if c <= 0 or c * material.mu0 >= 2.0 * n * q:
-        return None
-    if not material.is_stiffening:
-        return None
-    return brush._newton_u_n(material._terms(), c, q, n, u_lin, 0.0, u_lin)
 
 
 @pytest.fixture(scope='module')
@@ -78,19 +70,29 @@ def bag_calls():
     return calls
 
 
-def test_two_term_newton_equals_the_general_loop_on_a_bag(bag_calls):
+def _breakaway_arguments(call):
+    """Return (material, c, q of the parabola) of one recorded brush call."""
+    (material, patch, s, alpha), kwargs = call
+    sa = math.tan(alpha) * (1.0 - s if s > 0 else 1.0)
+    c = math.hypot(s, sa) * patch.length / patch.tread_thickness
+    return material, c, 4.0 * kwargs['mu'] * patch.peak_pressure
+
+
+def test_block_breakaway_equals_the_float_solve_on_a_bag(bag_calls):
+    # The block's iteration stops each element where its own float solve stops; numpy's
+    # vector pow may differ from libm's in the last bit, so equality is within a tolerance:
+    # 1e-12 relative, and the solve's own 1e-15 absolute near full sliding (u -> 0).
+    by_material = {}
+    for call in bag_calls:
+        material, c, q = _breakaway_arguments(call)
+        by_material.setdefault(material, []).append((c, q))
     checked = 0
-    for (material, patch, s, alpha), kwargs in bag_calls:
-        mu = kwargs['mu']
-        sa = math.tan(alpha) * (1.0 - s if s > 0 else 1.0)
-        c = math.hypot(s, sa) * patch.length / patch.tread_thickness
-        q = mu * patch.peak_pressure
-        n = patch.pressure_exponent
-        u_lin = brush._linear_breakaway_f(c * material.mu0 / q, n)
-        reference = _generic_u(material, c, q, n, u_lin)
-        if reference is not None:
-            assert brush._solve_u_scalar_n(material, c, q, n, u_lin) == reference
-            checked += 1
+    for material, pairs in by_material.items():
+        c, q = np.array(pairs).T
+        block = brush._solve_u_newton(material, c, q)
+        floats = [brush._solve_u_scalar(material, a, b) for a, b in pairs]
+        np.testing.assert_allclose(block, floats, rtol=1e-12, atol=1e-15)
+        checked += len(pairs)
     assert checked > 10000
 
 
@@ -120,16 +122,39 @@ def test_float_result_equals_the_array_path_on_a_bag(bag_calls):
 
 
 @settings(max_examples=200, deadline=None)
+@given(mat=materials, slips=st.lists(st.floats(0.0, 1.0), min_size=1, max_size=40),
+       mus=st.lists(st.floats(0.05, 3.0), min_size=1, max_size=40))
+def test_block_breakaway_equals_the_float_solve(mat, slips, mus):
+    # Stiffening, softening and mixed laws; zero slip and full sliding included.
+    size = min(len(slips), len(mus))
+    patch = ContactPatch(3000.0, 1.0, 0.16, 0.12, 0.008, 0.3)
+    c = np.array(slips[:size]) * patch.length / patch.tread_thickness
+    q = 4.0 * np.array(mus[:size]) * patch.peak_pressure
+    block = brush._solve_u_newton(mat, c, q)
+    floats = [brush._solve_u_scalar(mat, a, b) for a, b in zip(c.tolist(), q.tolist())]
+    np.testing.assert_allclose(block, floats, rtol=1e-12, atol=1e-15)
+
+
+@settings(max_examples=100, deadline=None)
 @given(mat=materials, slip=st.floats(1e-6, 1.0), mu=st.floats(0.05, 3.0),
        n=st.sampled_from([2.5, 3.0, 4.0, 6.0, 10.0]))
-def test_two_term_newton_equals_the_general_loop(mat, slip, mu, n):
+def test_family_breakaway_is_a_root_in_its_bracket(mat, slip, mu, n):
+    # The family's solve through the shared kernel: h changes sign at u_b, checked with the
+    # material's own stress and gim's pressure ratio (not the kernel's). Stiffening laws have
+    # one root; the softening ones' first crossing is test_brush's (dense scan and brentq).
+    if not mat.is_stiffening:
+        return
     patch = ContactPatch(3000.0, mu, 0.16, 0.12, 0.008, 0.3, n)
     c = slip * patch.length / patch.tread_thickness
     q = mu * patch.peak_pressure
-    u_lin = brush._linear_breakaway_f(c * mat.mu0 / q, n)
-    reference = _generic_u(mat, c, q, n, u_lin)
-    if reference is not None:
-        assert brush._solve_u_scalar_n(mat, c, q, n, u_lin) == reference
+    u = brush._solve_u_scalar_n(mat, c, q, n)
+    if u in (0.0, 1.0):
+        return
+    h_lo = c * float(mat.shear_stress(c * u * (1 - 1e-9))) / (c * u * (1 - 1e-9)) \
+        - q * float(gim.pressure_ratio(u * (1 - 1e-9), n))
+    h_hi = c * float(mat.shear_stress(c * u * (1 + 1e-9))) / (c * u * (1 + 1e-9)) \
+        - q * float(gim.pressure_ratio(min(u * (1 + 1e-9), 1.0), n))
+    assert h_lo <= 1e-6 * q * 2 * n and h_hi >= -1e-6 * q * 2 * n
 
 
 @settings(max_examples=300, deadline=None)

@@ -155,10 +155,12 @@ def _solve_u_newton(material, c, q):
     if material.is_stiffening:
         # h is increasing; the linear root 1 - c mu0 / q lies right of the true root.
         lo = np.zeros_like(c)
-        hi = np.clip(1.0 - c * mu0 / q, 0.0, 1.0)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            hi = np.clip(1.0 - c * mu0 / q, 0.0, 1.0)
     else:
         lo, hi = _scan_bracket(terms, c, q)
-    u = _newton_u(terms, c, q, lo, hi)
+    with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
+        u = _newton_breakaway(_ARRAYS, terms, c, q, None, hi, lo, hi)
     return np.where(slides, 0.0, np.where(c > 0, u, 1.0))
 
 
@@ -198,45 +200,120 @@ def _solve_u_table(material, c, q):
     return u
 
 
-def _h_and_slope(terms, c, q, u):
+def _breakaway_slope(terms, c, q, ratio, u):
+    """
+    Return h(u) = c phi(c u) - q r(u) and dh/du, for floats or arrays alike (B5, I1).
+
+    ``ratio`` None is the parabola (r = 1 - u with q = 4 mu p_m); otherwise ``ratio(u)``
+    returns r and dr/du of the pressure family (q = mu p0). The same operations in the same
+    order for a float and for every element of an array.
+    """
     g = c * u
-    x = g * g / 3.0
-    lx = np.log1p(x)
+    x1 = 1.0 + g * g / 3.0
     phi = 0.0
     dphi = 0.0
     for m, a in terms:
-        phi = phi + m * np.exp((a - 1.0) * lx)
+        phi = phi + m * x1 ** (a - 1.0)
         if a != 1.0:
-            dphi = dphi + m * (a - 1.0) * (2.0 * g / 3.0) * np.exp((a - 2.0) * lx)
-    return c * phi - q * (1.0 - u), c * c * dphi + q
+            dphi = dphi + m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
+    if ratio is None:
+        return c * phi - q * (1.0 - u), c * c * dphi + q
+    r, dr = ratio(u)
+    return c * phi - q * r, c * c * dphi - q * dr
 
 
-def _newton_u(terms, c, q, lo, hi):
-    u = hi.copy()
-    for _ in range(80):
-        h, dh = _h_and_slope(terms, c, q, u)
-        lo = np.where(h <= 0, u, lo)
-        hi = np.where(h >= 0, u, hi)
-        with np.errstate(divide='ignore', invalid='ignore'):
-            new = u - h / dh
-        bad = ~((new >= lo) & (new <= hi))
-        new = np.where(bad, 0.5 * (lo + hi), new)
-        step = np.abs(new - u)
-        u = new
-        if np.all((step <= _TOL) | (hi - lo <= _TOL)):
-            break
+class _FloatOps:
+    """The Newton kernel's branch operations on plain floats (one cycle, no numpy)."""
+
+    @staticmethod
+    def where(condition, a, b):
+        return a if condition else b
+
+    @staticmethod
+    def step(u, h, dh):
+        return u - h / dh if dh > 0 else -1.0
+
+    @staticmethod
+    def active(u):
+        return True
+
+    @staticmethod
+    def finish(active, done):
+        return active and not done
+
+    running = staticmethod(bool)
+
+
+class _ArrayOps:
+    """The same operations element by element on arrays (a block of cycles)."""
+
+    where = staticmethod(np.where)
+
+    @staticmethod
+    def step(u, h, dh):
+        return np.where(dh > 0, u - h / dh, -1.0)
+
+    @staticmethod
+    def active(u):
+        return np.ones(np.shape(u), dtype=bool)
+
+    @staticmethod
+    def finish(active, done):
+        return active & ~done
+
+    running = staticmethod(np.any)
+
+
+_FLOAT_OPS = _FloatOps()
+_ARRAYS = _ArrayOps()
+
+
+def _newton_breakaway(ops, terms, c, q, ratio, u, lo, hi, iterations=200):
+    """
+    Return the safeguarded Newton root of h (:func:`_breakaway_slope`) on [lo, hi] from ``u``.
+
+    The one breakaway iteration of the model: ``ops`` is :class:`_FloatOps` for one cycle and
+    :class:`_ArrayOps` for a block, where each element stops at the iterate where it alone
+    would have stopped, so a block gives every element the iterates of its own float solve.
+    A step leaving the bracket (or with dh <= 0) is replaced by bisection.
+    """
+    where, step, finish, any_ = ops.where, ops.step, ops.finish, ops.running
+    slope = _breakaway_slope
+    tol = _TOL
+    active = ops.active(u)
+    for _ in range(iterations):
+        h, dh = slope(terms, c, q, ratio, u)
+        lo = where(h <= 0, u, lo)
+        hi = where(h >= 0, u, hi)
+        new = step(u, h, dh)
+        new = where((lo <= new) & (new <= hi), new, 0.5 * (lo + hi))
+        done = (abs(new - u) <= tol) | (hi - lo <= tol)
+        u = where(active, new, u)
+        active = finish(active, done)
+        if not any_(active):
+            return u
     return u
 
 
 def _scan_bracket(terms, c, q):
     # First sign change of h on a grid of u: the adhesion zone ends at the first crossing.
     grid = _SCAN_GRID
-    h, _ = _h_and_slope(terms, c[..., None], q[..., None], grid)
+    h, _ = _breakaway_slope(terms, c[..., None], q[..., None], None, grid)
     positive = h >= 0
     positive[..., -1] = True
     first = np.argmax(positive, axis=-1)
     first = np.maximum(first, 1)
     return grid[first - 1], grid[first]
+
+
+def _scan_bracket_float(terms, c, q, ratio):
+    """Return _scan_bracket's (lo, hi) for one float (c, q), stopping at the first crossing."""
+    previous = 0.0
+    for point in _SCAN_GRID[1:].tolist():
+        if _breakaway_slope(terms, c, q, ratio, point)[0] >= 0:
+            return previous, point
+        previous = point
+    return 0.0, 1.0
 
 
 def _solve_u_scalar(material, c, q):
@@ -249,39 +326,8 @@ def _solve_u_scalar(material, c, q):
     if material.is_stiffening:
         lo, hi = 0.0, min(1.0, 1.0 - c * mu0 / q)
     else:
-        lo, hi = 0.0, 1.0
-        previous = 0.0
-        for point in _SCAN_GRID[1:].tolist():
-            if _h_scalar(terms, c, q, point)[0] >= 0:
-                lo, hi = previous, point
-                break
-            previous = point
-    u = hi
-    for _ in range(100):
-        h, dh = _h_scalar(terms, c, q, u)
-        if h <= 0:
-            lo = u
-        if h >= 0:
-            hi = u
-        new = u - h / dh if dh > 0 else -1.0
-        if not lo <= new <= hi:
-            new = 0.5 * (lo + hi)
-        if abs(new - u) <= _TOL or hi - lo <= _TOL:
-            return new
-        u = new
-    return u
-
-
-def _h_scalar(terms, c, q, u):
-    g = c * u
-    x1 = 1.0 + g * g / 3.0
-    phi = 0.0
-    dphi = 0.0
-    for m, a in terms:
-        phi += m * x1 ** (a - 1.0)
-        if a != 1.0:
-            dphi += m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
-    return c * phi - q * (1.0 - u), c * c * dphi + q
+        lo, hi = _scan_bracket_float(terms, c, q, None)
+    return _newton_breakaway(_FLOAT_OPS, terms, c, q, None, hi, lo, hi)
 
 
 def _sliding_share(u):
@@ -358,19 +404,6 @@ def _linear_breakaway_f(t, n):
     return u
 
 
-def _h_scalar_n(terms, c, q, n, u):
-    g = c * u
-    x1 = 1.0 + g * g / 3.0
-    phi = 0.0
-    dphi = 0.0
-    for m, a in terms:
-        phi += m * x1 ** (a - 1.0)
-        if a != 1.0:
-            dphi += m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
-    r, dr = _ratio_scalar(n, u)
-    return c * phi - q * r, c * c * dphi - q * dr
-
-
 def _solve_u_scalar_n(material, c, q, n, u_lin=None):
     """
     Return the first root u in [0, 1] of h(u) = c phi(c u) - q r(u), q = mu p0 [Pa] (I1, B5).
@@ -387,90 +420,15 @@ def _solve_u_scalar_n(material, c, q, n, u_lin=None):
         return 0.0
     terms = material._terms()
     lo, hi = 0.0, 1.0
+    ratio = functools.partial(_ratio_scalar, n)
     if material.is_stiffening:
         if u_lin is None:
             u_lin = _linear_breakaway_f(c * mu0 / q, n)
         hi = u = u_lin
     else:
-        previous = 0.0
-        for point in _SCAN_GRID[1:].tolist():
-            if _h_scalar_n(terms, c, q, n, point)[0] >= 0:
-                lo, hi = previous, point
-                break
-            previous = point
+        lo, hi = _scan_bracket_float(terms, c, q, ratio)
         u = hi
-    if len(terms) == 2:
-        return _newton_u_two_terms(terms, c, q, n, u, lo, hi)
-    return _newton_u_n(terms, c, q, n, u, lo, hi)
-
-
-def _newton_u_n(terms, c, q, n, u, lo, hi):
-    """Return the safeguarded Newton root of h on [lo, hi] from ``u`` (any number of terms)."""
-    for _ in range(200):
-        h, dh = _h_scalar_n(terms, c, q, n, u)
-        if h <= 0:
-            lo = u
-        if h >= 0:
-            hi = u
-        new = u - h / dh if dh > 0 else -1.0
-        if not lo <= new <= hi:
-            new = 0.5 * (lo + hi)
-        if abs(new - u) <= _TOL or hi - lo <= _TOL:
-            return new
-        u = new
-    return u
-
-
-def _newton_u_two_terms(terms, c, q, n, u, lo, hi):
-    """
-    Return _solve_u_scalar_n's Newton iteration for a two-term law, written out.
-
-    The same operations in the same order as _h_scalar_n and _ratio_scalar (so the same
-    iterates, bit for bit), without their calls and loops: this runs every cycle.
-    """
-    (m1, a1), (m2, a2) = terms
-    am1, am2 = a1 - 1.0, a2 - 1.0
-    bm1, bm2 = a1 - 2.0, a2 - 2.0
-    k = n * (n - 1.0)
-    nm1 = n - 1.0
-    expm1, log1p = math.expm1, math.log1p
-    cc = c * c
-    for _ in range(200):
-        g = c * u
-        x1 = 1.0 + g * g / 3.0
-        phi = m1 * x1 ** am1
-        dphi = 0.0
-        if a1 != 1.0:
-            dphi += m1 * am1 * (2.0 * g / 3.0) * x1 ** bm1
-        phi += m2 * x1 ** am2
-        if a2 != 1.0:
-            dphi += m2 * am2 * (2.0 * g / 3.0) * x1 ** bm2
-        if u < 1e-5:
-            r = 2.0 * n - 2.0 * k * u + (4.0 / 3.0) * k * (n - 2.0) * u * u
-            dr = -2.0 * k + (8.0 / 3.0) * k * (n - 2.0) * u
-        else:
-            if u < 0.5:
-                v = 1.0 - 2.0 * u
-                shape = -expm1(n * log1p(-2.0 * u))
-                dshape = 2.0 * n * v ** nm1
-            else:
-                v = 2.0 * u - 1.0
-                shape = 1.0 - v ** n
-                dshape = -2.0 * n * v ** nm1
-            r, dr = shape / u, (dshape * u - shape) / (u * u)
-        h = c * phi - q * r
-        dh = cc * dphi - q * dr
-        if h <= 0:
-            lo = u
-        if h >= 0:
-            hi = u
-        new = u - h / dh if dh > 0 else -1.0
-        if not lo <= new <= hi:
-            new = 0.5 * (lo + hi)
-        if abs(new - u) <= _TOL or hi - lo <= _TOL:
-            return new
-        u = new
-    return u
+    return _newton_breakaway(_FLOAT_OPS, terms, c, q, ratio, u, lo, hi)
 
 
 def _solve_u_n(material, c, q, n):
