@@ -29,7 +29,8 @@ turn a higher friction level raises |Fx| and |Fy| together.
 
 NaN follows the message convention "not known": the Fz entries are NaN while the load is the
 ``normal_load`` parameter (no variance), the Mz entries while neither input has a variance.
-numpy-free on purpose: this runs once per cycle.
+The per-cycle function is numpy-free on purpose (it runs once per cycle); the block one
+(:func:`wrench_covariance_block`) makes the same operations over the arrays of a block.
 """
 
 from __future__ import annotations
@@ -37,7 +38,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 import math
 
-__all__ = ['WrenchCovariance', 'wrench_covariance', 'AXES']
+import numpy as np
+
+__all__ = ['WrenchCovariance', 'wrench_covariance', 'wrench_covariance_block', 'AXES']
 
 # Order of the matrix rows and columns.
 AXES = ('fx', 'fy', 'fz', 'mz')
@@ -97,3 +100,34 @@ def wrench_covariance(sensitivity, load_variance: float, level_variance: float,
         fx_mz=jx * jm * vf + kx * km * vm if moment else nan,
         fy_mz=jy * jm * vf + ky * km * vm if moment else nan,
         fz_mz=jm * vf if known_load else nan)
+
+
+def wrench_covariance_block(sensitivities, load_variance, level_variance,
+                            model_variance) -> tuple:
+    """
+    Return :func:`wrench_covariance`'s ten entries as arrays over a block of cycles.
+
+    ``sensitivities`` is (fx_mu, fy_mu, mz_mu, fx_fz, fy_fz, mz_fz) of arrays
+    (:func:`~rubberfric_ros.core.tire.brush.sensitivity_block`); the variances are arrays
+    [N^2], [-], [N^2] with NaN where the input is a parameter. Entries in the field order of
+    :class:`WrenchCovariance`.
+    """
+    kx, ky, km, jx, jy, jm = sensitivities
+    load_variance = np.asarray(load_variance, dtype=float)
+    level_variance = np.asarray(level_variance, dtype=float)
+    known_load = load_variance == load_variance
+    known_level = level_variance == level_variance
+    vf = np.where(known_load, load_variance, 0.0)
+    vm = np.where(known_level, level_variance, 0.0)
+    moment = known_load | known_level
+    nan = math.nan
+    return (jx * jx * vf + kx * kx * vm + model_variance,
+            jy * jy * vf + ky * ky * vm + model_variance,
+            np.where(known_load, vf, nan),
+            np.where(moment, jm * jm * vf + km * km * vm, nan),
+            jx * jy * vf + kx * ky * vm,
+            np.where(known_load, jx * vf, nan),
+            np.where(known_load, jy * vf, nan),
+            np.where(moment, jx * jm * vf + kx * km * vm, nan),
+            np.where(moment, jy * jm * vf + ky * km * vm, nan),
+            np.where(known_load, jm * vf, nan))

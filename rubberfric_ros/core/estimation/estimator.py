@@ -48,13 +48,19 @@ from collections import Counter, deque
 from dataclasses import dataclass, fields, replace
 import enum
 import math
+from operator import attrgetter
 from typing import Optional
 
-from rubberfric_ros.core.estimation.covariance import wrench_covariance, WrenchCovariance
+import numpy as np
+
+from rubberfric_ros.core.estimation.covariance import (wrench_covariance,
+                                                       wrench_covariance_block,
+                                                       WrenchCovariance)
 from rubberfric_ros.core.estimation.filters import (BiasedLevelFilter, contact_length_load,
                                                     load_contact_length, load_slope, LoadFilter,
                                                     OffsetFilter, Verdict)
-from rubberfric_ros.core.estimation.kinematics import (slip_state_floats,
+from rubberfric_ros.core.estimation.kinematics import (slip_state, slip_state_floats,
+                                                       wheel_frame_velocity,
                                                        wheel_frame_velocity_floats)
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
                                                      law_variance, LawSchedule, LoadMeasurement)
@@ -66,7 +72,8 @@ from rubberfric_ros.core.friction.friction_table import FrictionTable
 from rubberfric_ros.core.friction.hysteresis import SinusoidSurface
 from rubberfric_ros.core.friction.viscoelastic import PayneFSLS
 from rubberfric_ros.core.friction.wlf import WLF
-from rubberfric_ros.core.tire.brush import combined_slip_floats, ContactPatch, sensitivity
+from rubberfric_ros.core.tire.brush import (combined_slip_block, combined_slip_floats,
+                                            ContactPatch, sensitivity, sensitivity_block)
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
 
 __all__ = ['Status', 'EstimatorConfig', 'VelocitySample', 'SteeringSample', 'Wrench',
@@ -399,6 +406,22 @@ def _built(cls, names: tuple, values) -> object:
     return obj
 
 
+def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ratio: float,
+                     slip_angle: float, sigma: float) -> tuple[float, float, float]:
+    """
+    Return the transient-slip state (stamp, relaxed ratio, relaxed angle) after one cycle (I3).
+
+    ``state`` the previous one (None: none); ``speed`` [m/s] the wheel-centre speed,
+    ``sigma`` [m] the relaxation length. Restarts at the steady state after a gap.
+    """
+    if state is None or not 0.0 < stamp - state[0] <= _MAX_TRANSIENT_GAP:
+        return stamp, slip_ratio, slip_angle
+    # Exact update of sigma ds'/dt + |V| s' = |V| s for s held over the step.
+    k = -math.expm1(-speed * (stamp - state[0]) / sigma)
+    return (stamp, state[1] + (slip_ratio - state[1]) * k,
+            state[2] + (slip_angle - state[2]) * k)
+
+
 @dataclass(frozen=True)
 class CycleResult:
     """
@@ -424,6 +447,8 @@ class CycleResult:
 
 _CYCLE_FIELD_NAMES = tuple(f.name for f in fields(CycleResult))
 _WRENCH_FIELD_NAMES = tuple(f.name for f in fields(Wrench))
+_COVARIANCE_FIELD_NAMES = tuple(f.name for f in fields(WrenchCovariance))
+_SENSITIVITY_VALUES = attrgetter('fx_mu', 'fy_mu', 'mz_mu', 'fx_fz', 'fy_fz', 'mz_fz')
 
 
 @dataclass(frozen=True)
@@ -705,16 +730,9 @@ class TireEstimator:
         sigma = self._config.relaxation_length
         if sigma <= 0.0:
             return slip_ratio, slip_angle
-        state = self._transient
-        if state is None or not 0.0 < stamp - state[0] <= _MAX_TRANSIENT_GAP:
-            self._transient = (stamp, slip_ratio, slip_angle)
-            return slip_ratio, slip_angle
-        # Exact update of sigma ds'/dt + |V| s' = |V| s for s held over the step.
-        k = -math.expm1(-speed * (stamp - state[0]) / sigma)
-        s = state[1] + (slip_ratio - state[1]) * k
-        a = state[2] + (slip_angle - state[2]) * k
-        self._transient = (stamp, s, a)
-        return s, a
+        self._transient = state = _relaxation_step(self._transient, stamp, speed, slip_ratio,
+                                                   slip_angle, sigma)
+        return state[1], state[2]
 
     def cycle(self, stamp: float, wheel_speed: float, velocity: Optional[VelocitySample],
               steering: Optional[SteeringSample] = None) -> CycleResult:
@@ -777,7 +795,7 @@ class TireEstimator:
         level, level_variance = self.friction_at(stamp)
         looked_up = self._table.lookup(sliding, c.strain_amplitude, c.temperature)
         mu_h = looked_up.mu_hysteresis
-        mu_slide = level if c.sliding_friction == 'constant' else level + mu_h
+        mu_slide = self.saturation_friction(level, mu_h, sliding)
         # Below the speed axis mu_H is flat (the quasi-static limit): only speeds above it count.
         clamped = looked_up.clamped and sliding > self._max_table_speed
         fallback = bool(note)
@@ -827,6 +845,185 @@ class TireEstimator:
         wrench = _built(Wrench, _WRENCH_FIELD_NAMES, (fx, fy, fz, mz))
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
+
+    def saturation_friction(self, level, mu_hysteresis, sliding_velocity):
+        """
+        Return the friction the brush model saturates at (``mu_peak``) [-], cycle by cycle.
+
+        ``level`` the friction level at each cycle's stamp [-], ``mu_hysteresis`` mu_H [-] and
+        ``sliding_velocity`` [m/s] of each cycle: floats for one cycle, arrays for a block
+        (:meth:`cycle_block`); the one place both paths compute it. The level alone with
+        ``constant``, level + mu_H with ``heinrich_kluppel`` (A10).
+        """
+        if self._config.sliding_friction == 'constant':
+            return level
+        return level + mu_hysteresis
+
+    def cycle_block(self, stamps, wheel_speeds, velocities,
+                    steerings=None) -> Optional[list[CycleResult]]:
+        """
+        Run a block of cycles at once: the results :meth:`cycle` would give one after another.
+
+        For cycles between two events that read or change the estimator (a tread pass
+        prepared or applied, a staged configuration, a reset): the cycles then depend on the
+        state only through the transient-slip recurrence and the filters' values at their
+        stamps. Kinematics, friction table, saturation friction, brush model, sensitivities and
+        covariance run as numpy over the block, the transient slip as a scan, the filters'
+        load and level stamp by stamp. Equal to the per-cycle results within 1e-12 relative
+        (numpy's vector functions against libm's).
+
+        Returns None, changing nothing, for a block with a cycle off the common path (fewer
+        than two cycles, a refused or low-speed cycle, a model error): the caller then runs
+        :meth:`cycle` for each, which reports each cycle's own status.
+        """
+        self._apply_pending()
+        count = len(stamps)
+        if steerings is None:
+            steerings = (None,) * count
+        if count < 2 or not self._block_inputs_usable(stamps, wheel_speeds, velocities,
+                                                      steerings):
+            return None
+        try:
+            with np.errstate(all='ignore'):
+                return self._block(stamps, wheel_speeds, velocities, steerings)
+        except (ArithmeticError, ValueError):
+            return None
+
+    def _block_inputs_usable(self, stamps, wheel_speeds, velocities, steerings) -> bool:
+        previous = -math.inf
+        for stamp, wheel_speed, velocity, steering in zip(stamps, wheel_speeds, velocities,
+                                                          steerings):
+            stamp = float(stamp)
+            if not (math.isfinite(stamp) and stamp > previous and math.isfinite(wheel_speed)):
+                return False
+            previous = stamp
+            if self._check_input('vehicle_velocity', velocity, stamp) is not None:
+                return False
+            if not (math.isfinite(velocity.vx) and math.isfinite(velocity.vy)
+                    and math.isfinite(velocity.yaw_rate)):
+                return False
+            if self._needs_steering and (
+                    self._check_input('steering', steering, stamp) is not None
+                    or not math.isfinite(steering.angle)):
+                return False
+        return True
+
+    def _block(self, stamps, wheel_speeds, velocities, steerings) -> Optional[list]:
+        c = self._config
+        count = len(stamps)
+        stamps = [float(t) for t in stamps]
+        columns = np.array([(v.vx, v.vy, v.yaw_rate, v.ax, v.ay) for v in velocities]).T
+        vx, vy, yaw_rate, ax, ay = columns
+        angle = np.array([s.angle for s in steerings]) if self._needs_steering \
+            else np.zeros(count)
+        wheel = np.array(wheel_speeds, dtype=float)
+        v_long, v_lat = wheel_frame_velocity(vx, vy, yaw_rate, c.wheel_x, c.wheel_y, angle)
+        state = slip_state(v_long, v_lat, wheel, c.effective_radius, c.min_speed)
+        kinematic_ratio = state.slip_ratio
+        kinematic_angle = np.clip(state.slip_angle, -_MAX_SLIP_ANGLE, _MAX_SLIP_ANGLE)
+        slip_ratio, slip_angle = kinematic_ratio, kinematic_angle
+        sliding, low_speed, centre_speed = (state.sliding_velocity, state.low_speed,
+                                            state.wheel_centre_speed)
+        if self._offset.enabled:
+            bx, by = np.array([self._offset.at(t) for t in stamps]).reshape(count, 2).T
+            shifted = (bx != 0.0) | (by != 0.0)
+            if np.any(shifted):
+                moved = slip_state(v_long + bx, v_lat + by, wheel, c.effective_radius,
+                                   c.min_speed)
+                slip_ratio = np.where(shifted, moved.slip_ratio, slip_ratio)
+                slip_angle = np.where(shifted, np.clip(moved.slip_angle, -_MAX_SLIP_ANGLE,
+                                                       _MAX_SLIP_ANGLE), slip_angle)
+                sliding = np.where(shifted, moved.sliding_velocity, sliding)
+                low_speed = np.where(shifted, moved.low_speed, low_speed)
+                centre_speed = np.where(shifted, moved.wheel_centre_speed, centre_speed)
+        if np.any(low_speed) or not (np.all(np.isfinite(sliding))
+                                     and np.all(np.isfinite(centre_speed))):
+            return None
+        model_ratio, model_angle = slip_ratio, slip_angle
+        transient = self._transient
+        sigma = c.relaxation_length
+        if sigma > 0.0:
+            # The recurrence is sequential; each step is the per-cycle one (a float scan).
+            relaxed = []
+            for row in zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
+                           slip_angle.tolist()):
+                transient = _relaxation_step(transient, *row, sigma)
+                relaxed.append(transient[1:])
+            model_ratio, model_angle = np.array(relaxed).T
+        if c.load_acceleration_window > 0.0:
+            usable = np.isfinite(ax) & np.isfinite(ay)
+            accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
+                                     np.where(usable, ay, 0.0).tolist()))
+        else:
+            accelerations = [_NO_ACCELERATION] * count
+        loads = [self.load_at(t, a) for t, a in zip(stamps, accelerations)]
+        levels = [self.friction_at(t) for t in stamps]
+        fz, fz_variance, length = (np.array(col, dtype=float) for col in list(zip(*loads))[:3])
+        notes = [load[3] for load in loads]
+        level, level_variance = np.array(levels, dtype=float).T
+        mu_h, flash, clamped = self._table.lookup_many(sliding, c.strain_amplitude,
+                                                       c.temperature)
+        clamped = clamped & (sliding > self._max_table_speed)
+        mu_slide = self.saturation_friction(level, mu_h, sliding)
+        fx, fy, mz, adhesion = combined_slip_block(
+            self._material, fz, length, c.contact_width, c.tread_thickness, model_ratio,
+            model_angle, mu_slide, c.pressure_exponent, c.camber, c.effective_radius)
+        if c.camber != 0.0:
+            d = np.array([_SENSITIVITY_VALUES(sensitivity(
+                self._material, self._cycle_patch(a, b), x, y, c.camber, z, u))
+                for a, b, x, y, z, u in zip(fz.tolist(), length.tolist(), model_ratio.tolist(),
+                                            model_angle.tolist(), mu_slide.tolist(),
+                                            adhesion.tolist())]).T
+            d = (d[0], d[1], d[2], d[3], d[4], d[5])
+        else:
+            d = sensitivity_block(fz, length, model_ratio, model_angle, mu_slide, adhesion,
+                                  c.pressure_exponent)
+        cov = wrench_covariance_block(d, fz_variance, level_variance,
+                                      (c.force_model_error * fz) ** 2)
+        if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
+            return None
+        utilized = np.hypot(fx, fy) / fz
+        stds = np.sqrt(cov[0]), np.sqrt(cov[1]), np.sqrt(cov[3])
+        columns = [kinematic_ratio, kinematic_angle, fz, adhesion, utilized, mu_slide, mu_h,
+                   sliding, np.full(count, c.strain_amplitude), flash,
+                   np.full(count, self._mu_tread), np.full(count, self._mu_tread_variance),
+                   level, level_variance, fz_variance, stds[0], stds[1], stds[2], cov[0],
+                   cov[1], cov[3], slip_ratio, slip_angle]
+        rows = zip(*(np.asarray(col, dtype=float).tolist() for col in columns))
+        wrenches = zip(fx.tolist(), fy.tolist(), fz.tolist(), mz.tolist())
+        covariances = zip(*(np.asarray(col, dtype=float).tolist() for col in cov))
+        raws = zip(v_long.tolist(), v_lat.tolist())
+        out = []
+        kept = self._cycle_inputs
+        kept_accelerations = self._accelerations
+        for stamp, row, wrench, entries, raw, wheel_speed, mu, mu_hysteresis, note, \
+                flag, acceleration, patch_length in zip(
+                    stamps, rows, wrenches, covariances, raws, wheel.tolist(),
+                    mu_slide.tolist(), mu_h.tolist(), notes, clamped.tolist(), accelerations,
+                    length.tolist()):
+            fields_ = _built(FrictionFields, FRICTION_FIELD_NAMES, row)
+            if kept_accelerations and stamp <= kept_accelerations[-1][0]:
+                kept_accelerations.clear()
+            kept_accelerations.append((stamp, acceleration[0], acceleration[1]))
+            if kept and stamp <= kept[-1][0]:
+                kept.clear()
+            kept.append((stamp, raw, wheel_speed, self._cycle_patch(wrench[2], patch_length),
+                         mu, wrench[0], wrench[1], mu_hysteresis))
+            out.append(_built(CycleResult, _CYCLE_FIELD_NAMES, (
+                stamp, Status.OK, _built(Wrench, _WRENCH_FIELD_NAMES, wrench), fields_, note,
+                flag, bool(note), _built(WrenchCovariance, _COVARIANCE_FIELD_NAMES, entries))))
+        self._last = out[-1].friction
+        if sigma > 0.0:
+            self._transient = transient
+        return out
+
+    def _cycle_patch(self, fz: float, length: float) -> ContactPatch:
+        """Return the contact patch of a cycle's load [N] and length [m] (as :meth:`cycle`)."""
+        if fz == self._patch.normal_load and length == self._patch.length:
+            return self._patch
+        c = self._config
+        return ContactPatch.trusted(fz, c.mu, c.contact_width, length, c.tread_thickness,
+                                    c.effective_radius, c.pressure_exponent)
 
     def _noise_correlation(self) -> Optional[float]:
         """Return the pooled AR(1) coefficient of the tread noise, or None while too few."""

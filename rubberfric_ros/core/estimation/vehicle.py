@@ -66,6 +66,8 @@ __all__ = ['TireCycle', 'TirePass', 'TireChannel', 'VehicleEstimator', 'in_stamp
 
 _VELOCITY = 'vehicle_velocity'
 _STEERING = 'steering'
+# Default of TireChannel.block_min (see there).
+_BLOCK_MIN = 32
 
 
 # The first part of dotted estimator parameters (lopez_pamies.mu1, payne.E0, ...): a tire may not
@@ -151,6 +153,10 @@ class TireChannel:
     Stamps are message stamps [s]; the node's clock plays no part, so a replayed bag gives the
     same outputs every time.
     """
+
+    # Ready cycles from this many on run as one block (TireEstimator.cycle_block): below
+    # it numpy's call overhead costs more than the per-cycle path.
+    block_min = _BLOCK_MIN
 
     def __init__(self, config: Optional[EstimatorConfig] = None, name: str = '') -> None:
         """Create the channel of tire ``name``; raise ValueError when ``config`` is invalid."""
@@ -267,7 +273,41 @@ class TireChannel:
             self._apply_passes()
             if not (self._waiting and self._ready(self._waiting[0])):
                 return out
-            out.append(self._run(self._waiting.popleft()))
+            size = self._block_size()
+            if size >= self.block_min:
+                out.extend(self._run_block([self._waiting.popleft() for _ in range(size)]))
+            else:
+                out.append(self._run(self._waiting.popleft()))
+
+    def _block_size(self) -> int:
+        """
+        Return how many waiting cycles from the first can run as one block.
+
+        The ready cycles, with a readable message and a finite stamp, up to the first before
+        which a waiting pass is to be applied: nothing reads or changes the estimator between
+        them, so :meth:`TireEstimator.cycle_block` gives what one call per cycle would.
+        """
+        size = 0
+        limit = self._passes[0].result.stamp if self._passes else math.inf
+        for cycle in self._waiting:
+            if cycle.reason or not math.isfinite(cycle.stamp) or not self._ready(cycle) \
+                    or (size and limit <= cycle.stamp):
+                break
+            size += 1
+        return size
+
+    def _run_block(self, cycles: list) -> list[TireCycle]:
+        stamps = [cycle.stamp for cycle in cycles]
+        velocities = [self._at(_VELOCITY, stamp) for stamp in stamps]
+        steerings = [self._at(_STEERING, stamp) for stamp in stamps] \
+            if self.estimator.config.steering_joint else None
+        results = self.estimator.cycle_block(stamps, [cycle.wheel_speed for cycle in cycles],
+                                             velocities, steerings)
+        if results is None:
+            # A cycle off the common path: each runs alone and reports its own status.
+            return [self._run(cycle) for cycle in cycles]
+        return [_built(TireCycle, _CYCLE_NAMES, (self.name, cycle.tag, result, ''))
+                for cycle, result in zip(cycles, results)]
 
     def _apply_passes(self, every: bool = False) -> None:
         """

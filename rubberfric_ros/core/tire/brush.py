@@ -45,11 +45,11 @@ from rubberfric_ros.core.tire.gim import (BrushResult, check_slip, CombinedResul
                                           linear_breakaway, pressure_shape,
                                           sliding_moment_share, sliding_share, slip_components)
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
-from scipy.special import cython_special
+from scipy.special import cython_special, hyp2f1 as _hyp2f1
 
 __all__ = ['BrushResult', 'CombinedResult', 'ContactPatch', 'Sensitivity', 'adhesion_strain_cap',
-           'breakaway', 'camber_force', 'combined_slip', 'combined_slip_floats',
-           'linear_stiffness',
+           'breakaway', 'camber_force', 'combined_slip', 'combined_slip_block',
+           'combined_slip_floats', 'linear_stiffness', 'sensitivity_block',
            'longitudinal_force', 'lateral_force', 'sensitivity', 'stress_profile']
 
 # Grid used to bracket the first breakaway root when tau(g)/g is not monotone increasing. For
@@ -1101,3 +1101,99 @@ def _secant_root_scalar(terms, target, g_end):
 @functools.lru_cache(maxsize=256)
 def _strain_cap_cached(material, tau):
     return _shear_strain_scalar(material, tau)
+
+
+# --- a block of cycles: each its own load, contact length, friction and slip --------------
+
+def combined_slip_block(material: LopezPamies, normal_load, length, width: float,
+                        tread_thickness: float, slip_ratio, slip_angle, mu,
+                        pressure_exponent: float = gim.PARABOLA, camber: float = 0.0,
+                        radius: float = 0.4064) -> tuple[np.ndarray, ...]:
+    """
+    Return (Fx, Fy [N], Mz [N m], u_b [-]) of :func:`combined_slip_floats` for a block.
+
+    ``normal_load`` [N], ``length`` [m], ``slip_ratio`` [-], ``slip_angle`` [rad] and ``mu``
+    [-] are arrays of one block of cycles (a patch per cycle); ``width``, ``tread_thickness``
+    [m], the pressure exponent and ``camber`` [rad] are the tire's. The parabola runs as numpy
+    over the block with the breakaway kernel the float path uses (each cycle its own
+    iterates) and the float path's closed forms in the same order: equal to the per-cycle
+    results within 1e-12 relative (numpy's vector functions may differ from libm's in the last
+    bit). The pressure family and camber run the float path cycle by cycle. Raises ValueError
+    as the float path does for any cycle.
+    """
+    s = np.asarray(slip_ratio, dtype=float)
+    alpha = np.asarray(slip_angle, dtype=float)
+    mu = np.asarray(mu, dtype=float)
+    fz = np.asarray(normal_load, dtype=float)
+    length = np.asarray(length, dtype=float)
+    if not (np.all(np.abs(s) <= 1.0) and np.all(np.abs(alpha) < 0.5 * math.pi)
+            and np.all(np.isfinite(mu) & (mu > 0))) or not abs(camber) < 0.5 * math.pi:
+        bad = next(k for k in range(s.size) if not (abs(s[k]) <= 1.0
+                   and abs(alpha[k]) < 0.5 * math.pi and math.isfinite(mu[k]) and mu[k] > 0))
+        raise ValueError(f'cycle {bad} of the block: slip_ratio {s[bad]!r}, slip_angle '
+                         f'{alpha[bad]!r}, mu {mu[bad]!r} outside the domain of the model')
+    if pressure_exponent != gim.PARABOLA or camber != 0.0:
+        rows = [_combined_floats(material, ContactPatch.trusted(
+                    a, 1.0, width, b, tread_thickness, radius, pressure_exponent),
+                    x, y, z, camber, strain_cap=False)
+                for a, b, x, y, z in zip(fz.tolist(), length.tolist(), s.tolist(),
+                                         alpha.tolist(), mu.tolist())]
+        out = np.array(rows, dtype=float).reshape(-1, 6)
+        return out[:, 0], out[:, 1], out[:, 2], out[:, 3]
+    sa = np.tan(alpha) * np.where(s > 0, 1.0 - s, 1.0)
+    magnitude = np.hypot(s, sa)
+    moving = magnitude >= _TINY_SLIP
+    p_m = 1.5 * fz / (width * length)
+    q = 4.0 * mu * p_m
+    c = np.where(moving, magnitude * length / tread_thickness, 0.0)
+    u = _solve_u_newton(material, c, q)
+    g = c * u
+    x = g * g / 3.0
+    energy = 0.0
+    moment_integral = 0.0
+    for m, a in material._terms():
+        energy = energy + 1.5 * m / a * np.expm1(a * np.log1p(x))
+        moment_integral = moment_integral + m * g ** 3 / 3.0 * (
+            1.0 if a == 1.0 else _hyp2f1(1.0 - a, 1.5, 2.5, -x))
+    mu_fz = mu * fz
+    with np.errstate(divide='ignore', invalid='ignore'):
+        force = width * length * energy / c + mu_fz * (1.0 - 3.0 * u * u + 2.0 * u ** 3)
+        moment = width * length * length * (energy / (2.0 * c) - moment_integral / (c * c)) \
+            - 1.5 * length * mu_fz * (u * (1.0 - u)) ** 2
+        cos_t, sin_t = s / magnitude, sa / magnitude
+    fx = np.where(moving, force * cos_t, 0.0)
+    fy = np.where(moving, force * sin_t, 0.0)
+    mz = np.where(moving, moment * sin_t, 0.0)
+    return fx, fy, mz, np.where(moving, u, 1.0)
+
+
+def sensitivity_block(normal_load, length, slip_ratio, slip_angle, mu, adhesion_fraction,
+                      pressure_exponent: float = gim.PARABOLA) -> tuple[np.ndarray, ...]:
+    """
+    Return :func:`sensitivity`'s six derivatives as arrays for a block without camber (I8).
+
+    (fx_mu, fy_mu [N], mz_mu [N m], fx_fz, fy_fz [-], mz_fz [m]), from each cycle's load
+    [N], contact length [m], slip, friction and breakaway (the closed forms of
+    :func:`sensitivity`, in its order of operations).
+    """
+    s = np.asarray(slip_ratio, dtype=float)
+    fz = np.asarray(normal_load, dtype=float)
+    mu = np.asarray(mu, dtype=float)
+    u = np.asarray(adhesion_fraction, dtype=float)
+    sa = np.tan(np.asarray(slip_angle, dtype=float)) * np.where(s > 0, 1.0 - s, 1.0)
+    magnitude = np.hypot(s, sa)
+    moving = magnitude >= _TINY_SLIP
+    if pressure_exponent == gim.PARABOLA:
+        share = 1.0 - 3.0 * u * u + 2.0 * u * u * u
+        moment_share = -1.5 * (u * (1.0 - u)) ** 2
+    else:
+        n = pressure_exponent
+        share = np.array([_share_f(v, n) for v in u.tolist()])
+        moment_share = np.array([_moment_share_f(v, n) for v in u.tolist()])
+    with np.errstate(divide='ignore', invalid='ignore'):
+        cos_t, sin_t = s / magnitude, sa / magnitude
+    fx_mu = np.where(moving, fz * share * cos_t, 0.0)
+    fy_mu = np.where(moving, fz * share * sin_t, 0.0)
+    mz_mu = np.where(moving, fz * np.asarray(length, dtype=float) * moment_share * sin_t, 0.0)
+    k = mu / fz
+    return fx_mu, fy_mu, mz_mu, k * fx_mu, k * fy_mu, k * mz_mu
