@@ -185,21 +185,17 @@ def test_cycle_block_declines_blocks_off_the_common_path():
         assert estimator.cycle(*row).wrench == fresh.cycle(*row).wrench
 
 
-def _evaluate(bag, block_min, monkeypatch):
+def _evaluate(bag, monkeypatch, deferred, block_min=TireChannel.block_min):
     monkeypatch.setattr(TireChannel, 'block_min', block_min)
+    monkeypatch.setattr(offline, 'DEFERRED', deferred)
     cycles, passes = io.BytesIO(), io.BytesIO()
     offline.evaluate_bag(bag, vehicle_setup(default_parameter_file(bag)), cycles, passes)
     return (pq.read_table(io.BytesIO(cycles.getvalue())),
             pq.read_table(io.BytesIO(passes.getvalue())))
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize('bag', BAGS, ids=[b.name for b in BAGS])
-def test_channel_blocks_equal_cycles_on_the_bundled_bags(bag, monkeypatch):
-    # Every run of two or more ready cycles as a block, against one call per cycle.
-    per_cycle = _evaluate(bag, math.inf, monkeypatch)
-    in_blocks = _evaluate(bag, 2, monkeypatch)
-    for want, got in zip(per_cycle, in_blocks):
+def _same_tables(reference, other):
+    for want, got in zip(reference, other):
         assert want.column_names == got.column_names and want.num_rows == got.num_rows
         for name in want.column_names:
             a = want.column(name).to_numpy(zero_copy_only=False)
@@ -207,4 +203,22 @@ def test_channel_blocks_equal_cycles_on_the_bundled_bags(bag, monkeypatch):
             if a.dtype.kind == 'f':
                 _close(b, a, name)
             else:
-                assert list(a) == list(b), name
+                assert list(a) == list(b), name       # rows in the same order
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('bag', BAGS, ids=[b.name for b in BAGS])
+def test_deferred_blocks_equal_cycles_on_the_bundled_bags(bag, monkeypatch):
+    # What rubberfric evaluate runs (ready cycles deferred, blocks between tread passes)
+    # against one cycle at a time as the node runs them: every row, every column.
+    per_cycle = _evaluate(bag, monkeypatch, False, math.inf)
+    _same_tables(per_cycle, _evaluate(bag, monkeypatch, True))
+
+
+@pytest.mark.slow
+def test_channel_blocks_equal_cycles_on_a_bag(monkeypatch):
+    # Without deferral, every run of two or more ready cycles as a block (the node's path
+    # when one velocity sample completes many cycles).
+    bag = BAGS[0]
+    per_cycle = _evaluate(bag, monkeypatch, False, math.inf)
+    _same_tables(per_cycle, _evaluate(bag, monkeypatch, False, 2))

@@ -61,11 +61,14 @@ def bag_calls():
         calls.append((args, kwargs))
         return original(*args, **kwargs)
     estimator.combined_slip_floats = recording
+    # One cycle at a time: the calls the node makes (deferred blocks call the block path).
+    deferred, offline.DEFERRED = offline.DEFERRED, False
     try:
         setup = vehicle_setup(default_parameter_file(BAG))
         offline.evaluate_bag(BAG, setup, io.BytesIO(), io.BytesIO())
     finally:
         estimator.combined_slip_floats = original
+        offline.DEFERRED = deferred
     assert len(calls) > 10000
     return calls
 

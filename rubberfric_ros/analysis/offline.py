@@ -442,6 +442,12 @@ def _own_definition(msgtype: str, message_definition) -> str:
         return ''
 
 
+# Ready cycles run deferred, as blocks between tread passes (VehicleEstimator.deferred): the
+# same rows as one cycle at a time, within 1e-12 relative (test_block). False gives the
+# per-cycle path (the benchmark's baseline).
+DEFERRED = True
+
+
 def evaluate_bag(bag: Path | str, setup: VehicleSetup, cycles_sink: BinaryIO,
                  passes_sink: BinaryIO, name: Optional[str] = None,
                  progress: Optional[Callable[[float], None]] = None,
@@ -477,7 +483,9 @@ def evaluate_bag(bag: Path | str, setup: VehicleSetup, cycles_sink: BinaryIO,
         raise EvaluateError(str(error)) from None
     except Exception as error:  # noqa: B902 -- rosbags raises many types on a corrupt file
         raise EvaluateError(f'{label}: cannot read the bag: {_one_line(error)}') from None
+    was_deferred = vehicle.deferred
     try:
+        vehicle.deferred = DEFERRED
         return _run(reader, bag, label, name, setup, vehicle, tires, configs, velocity,
                     cycles_sink, passes_sink, progress, started, start)
     except (EvaluateError, KeyboardInterrupt):
@@ -489,6 +497,7 @@ def evaluate_bag(bag: Path | str, setup: VehicleSetup, cycles_sink: BinaryIO,
         raise EvaluateError(f'{label}: internal error {type(error).__name__}: '
                             f'{_one_line(error)}') from None
     finally:
+        vehicle.deferred = was_deferred
         try:
             reader.close()
         except Exception:  # noqa: B902 -- closing a reader of a corrupt file
@@ -582,7 +591,7 @@ def _run(reader, bag, label, name, setup, vehicle, tires, configs, velocity, cyc
         cycles_table.flush(safe, force)
         passes_table.flush(safe, force)
         stamps = [cycles_table.stamp(r) for r in cycles_table.pending] + \
-            [passes_table.stamp(r) for r in passes_table.pending]
+            [passes_table.stamp(r) for r in passes_table.pending] + vehicle.held_tags()
         oldest = min(stamps) if stamps else safe
         if oldest is not None:
             # Cycles may still wait inside the estimator for later inputs: keep a margin.

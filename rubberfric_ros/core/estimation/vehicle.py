@@ -143,6 +143,26 @@ class _Waiting:
 
 
 _WAITING_NAMES = tuple(f.name for f in fields(_Waiting))
+
+
+class _Deferred:
+    """
+    A ready cycle whose inputs are taken but whose estimator cycle has not run yet.
+
+    Its place among the outputs is fixed when it becomes ready (``stamp`` [s] orders it as
+    the finished cycle would be); ``done`` holds the TireCycle once it has run.
+    """
+
+    __slots__ = ('cycle', 'stamp', 'velocity', 'steering', 'done')
+
+    def __init__(self, cycle: _Waiting, velocity, steering) -> None:
+        self.cycle = cycle
+        self.stamp = cycle.stamp
+        self.velocity = velocity
+        self.steering = steering
+        self.done: Optional[TireCycle] = None
+
+
 _CYCLE_NAMES = tuple(f.name for f in fields(TireCycle))
 
 
@@ -169,6 +189,12 @@ class TireChannel:
         self._passes: deque = deque()
         self._horizon = -math.inf
         self._last_wheel = -math.inf
+        # Deferred evaluation (offline): ready cycles wait in _deferred, inputs taken, until
+        # something reads or changes the estimator; then they run as blocks.
+        self.defer = False
+        self._deferred: list = []
+        # Called with this channel before it applies a pass (the vehicle's cross-tire check).
+        self.before_apply = None
         # What the friction filter did with each applied pass (accepted, rejected, ...).
         self.mu_updates: Counter = Counter()
 
@@ -189,6 +215,7 @@ class TireChannel:
 
     def stage(self, config: EstimatorConfig) -> Optional[str]:
         """Validate and stage ``config`` for the next call; return the reason if refused."""
+        self.run_deferred()
         reason = self.estimator.stage(config)
         if reason is None:
             self._sync.future_tolerance = config.max_input_age
@@ -196,6 +223,7 @@ class TireChannel:
 
     def reset(self) -> None:
         """Return the load and friction filters to their priors (the samples are kept)."""
+        self.run_deferred()
         self.estimator.reset()
 
     def latest(self, name: str):
@@ -273,6 +301,14 @@ class TireChannel:
             self._apply_passes()
             if not (self._waiting and self._ready(self._waiting[0])):
                 return out
+            if self.defer:
+                # The inputs as they are now (what the cycle would run with now); the
+                # estimator's part runs later, before anything reads or changes it.
+                cycle = self._waiting.popleft()
+                entry = _Deferred(cycle, *self._inputs(cycle))
+                self._deferred.append(entry)
+                out.append(entry)
+                continue
             size = self._block_size()
             if size >= self.block_min:
                 out.extend(self._run_block([self._waiting.popleft() for _ in range(size)]))
@@ -296,18 +332,48 @@ class TireChannel:
             size += 1
         return size
 
-    def _run_block(self, cycles: list) -> list[TireCycle]:
-        stamps = [cycle.stamp for cycle in cycles]
-        velocities = [self._at(_VELOCITY, stamp) for stamp in stamps]
-        steerings = [self._at(_STEERING, stamp) for stamp in stamps] \
-            if self.estimator.config.steering_joint else None
-        results = self.estimator.cycle_block(stamps, [cycle.wheel_speed for cycle in cycles],
+    def _run_block(self, cycles: list, inputs: Optional[list] = None) -> list[TireCycle]:
+        if inputs is None:
+            inputs = [self._inputs(cycle) for cycle in cycles]
+        velocities = [i[0] for i in inputs]
+        steerings = [i[1] for i in inputs] if self.estimator.config.steering_joint else None
+        results = self.estimator.cycle_block([cycle.stamp for cycle in cycles],
+                                             [cycle.wheel_speed for cycle in cycles],
                                              velocities, steerings)
         if results is None:
             # A cycle off the common path: each runs alone and reports its own status.
-            return [self._run(cycle) for cycle in cycles]
+            return [self._run(cycle, i) for cycle, i in zip(cycles, inputs)]
         return [_built(TireCycle, _CYCLE_NAMES, (self.name, cycle.tag, result, ''))
                 for cycle, result in zip(cycles, results)]
+
+    def _inputs(self, cycle: _Waiting) -> tuple:
+        """Return the (velocity, steering) samples to run ``cycle`` with, as they are now."""
+        stamp = cycle.stamp
+        if cycle.reason or not math.isfinite(stamp):
+            return None, None
+        steering = self._at(_STEERING, stamp) if self.estimator.config.steering_joint \
+            else None
+        return self._at(_VELOCITY, stamp), steering
+
+    def run_deferred(self) -> None:
+        """Run the deferred cycles (runs of at least ``block_min`` as blocks), in order."""
+        deferred, self._deferred = self._deferred, []
+        start = 0
+        while start < len(deferred):
+            end = start
+            while end < len(deferred) and not deferred[end].cycle.reason:
+                end += 1
+            if end - start >= self.block_min:
+                run = deferred[start:end]
+                done = self._run_block([e.cycle for e in run],
+                                       [(e.velocity, e.steering) for e in run])
+                for entry, cycle in zip(run, done):
+                    entry.done = cycle
+                start = end
+            else:
+                entry = deferred[start]
+                entry.done = self._run(entry.cycle, (entry.velocity, entry.steering))
+                start += 1
 
     def _apply_passes(self, every: bool = False) -> None:
         """
@@ -319,6 +385,10 @@ class TireChannel:
         """
         while self._passes and (every or not self._waiting
                                 or self._passes[0].result.stamp <= self._waiting[0].stamp):
+            if self._deferred:
+                self.run_deferred()
+            if self.before_apply is not None:
+                self.before_apply(self)
             prepared = self._passes.popleft()
             try:
                 verdict = self.estimator.apply_pass(prepared)
@@ -329,6 +399,7 @@ class TireChannel:
 
     def flush(self) -> list[TireCycle]:
         """Complete every waiting cycle with what is known now (end of a bag, inputs stopped)."""
+        self.run_deferred()
         out: list[TireCycle] = []
         while self._waiting:
             self._apply_passes()
@@ -355,14 +426,17 @@ class TireChannel:
             return before.value
         return None if after is None else after.value
 
-    def _run(self, cycle: _Waiting) -> TireCycle:
+    def _run(self, cycle: _Waiting, inputs: Optional[tuple] = None) -> TireCycle:
         if cycle.reason:
             return TireCycle(self.name, cycle.tag,
                              self.estimator.invalid(cycle.stamp, cycle.reason))
         stamp = cycle.stamp
-        velocity = self._at(_VELOCITY, stamp) if math.isfinite(stamp) else None
-        steering = self._at(_STEERING, stamp) \
-            if self.estimator.config.steering_joint and math.isfinite(stamp) else None
+        if inputs is None:
+            velocity = self._at(_VELOCITY, stamp) if math.isfinite(stamp) else None
+            steering = self._at(_STEERING, stamp) \
+                if self.estimator.config.steering_joint and math.isfinite(stamp) else None
+        else:
+            velocity, steering = inputs
         try:
             result = self.estimator.cycle(stamp, cycle.wheel_speed, velocity, steering)
         except (ArithmeticError, ValueError) as error:
@@ -380,6 +454,7 @@ class TireChannel:
         velocity sample), so ``result.mu_update`` is empty here and :attr:`mu_updates` counts
         what the friction filter did.
         """
+        self.run_deferred()
         try:
             prepared = self.estimator.prepare_pass(stamp, profile)
         except (ArithmeticError, ValueError) as error:
@@ -489,7 +564,7 @@ def in_stamp_order(batches: Sequence[list[TireCycle]]) -> list[TireCycle]:
     for rank, batch in enumerate(batches):
         latest = -math.inf
         for position, cycle in enumerate(batch):
-            stamp = cycle.result.stamp
+            stamp = cycle.stamp if type(cycle) is _Deferred else cycle.result.stamp
             if stamp > latest:
                 latest = stamp
             # A running maximum: never decreasing along a tire's batch, so sorting on it
@@ -527,6 +602,73 @@ class VehicleEstimator:
         self.vehicle_mass = float(vehicle_mass)
         self.load_law: Optional[VehicleLoadLaw] = None
         self._attach_load_law()
+        self._deferred = False
+        # Deferred cycles and finished ones behind them, in the order they are returned.
+        self._outbox: deque = deque()
+
+    @property
+    def deferred(self) -> bool:
+        """
+        Return whether ready cycles are evaluated later, as blocks (offline re-estimation).
+
+        Set it True and each tire's ready cycles take their inputs at once but run when
+        something reads or changes that tire's estimator (a tread pass, a staged config, a
+        reset, the end): up to a tread-pass interval of cycles as one block
+        (:meth:`TireEstimator.cycle_block`). The outputs are those of immediate evaluation
+        in the same order; the calls return them when they have run, so a call may return
+        cycles completed by earlier ones. For a live node, which must publish each cycle at
+        once, it stays False.
+        """
+        return self._deferred
+
+    @deferred.setter
+    def deferred(self, value: bool) -> None:
+        if not value:
+            for channel in self.channels.values():
+                channel.run_deferred()
+        self._deferred = bool(value)
+        for channel in self.channels.values():
+            channel.defer = self._deferred
+            channel.before_apply = self._before_apply if self._deferred else None
+
+    def _before_apply(self, applying: TireChannel) -> None:
+        """
+        Run the other tires' deferred cycles that a pass about to be applied could change.
+
+        A pass changes other tires only through the vehicle's load law, whose rounds hold
+        from their stamp plus one period on (:class:`~.load_law.LawSchedule`): deferred
+        cycles stamped before the earliest such start are unaffected, later ones run first.
+        """
+        law = self.load_law
+        if law is None:
+            return
+        start = law._next_round + law.period
+        for channel in self.channels.values():
+            if channel is not applying and channel._deferred \
+                    and not channel._deferred[-1].stamp < start:
+                channel.run_deferred()
+
+    def held_tags(self) -> list:
+        """Return the tags of the cycles completed but not yet returned (deferred ones)."""
+        return [entry.cycle.tag if type(entry) is _Deferred else entry.tag
+                for entry in self._outbox]
+
+    def _release(self, cycles: list) -> list[TireCycle]:
+        """Return the finished cycles in order; deferred ones wait until they have run."""
+        if not self._deferred and not self._outbox:
+            return cycles
+        box = self._outbox
+        box.extend(cycles)
+        out = []
+        while box:
+            head = box[0]
+            if type(head) is _Deferred:
+                if head.done is None:
+                    break
+                head = head.done
+            out.append(head)
+            box.popleft()
+        return out
 
     def _attach_load_law(self) -> None:
         """Create the vehicle's load law and let each tire's passes feed it (mass and tires)."""
@@ -578,20 +720,22 @@ class VehicleEstimator:
         In stamp order across the tires (see :func:`in_stamp_order`): one velocity sample
         can complete some ten cycles of each tire, and the oldest of them have waited longest.
         """
-        return in_stamp_order([channel.velocity(sample) for channel in self.channels.values()])
+        return self._release(in_stamp_order([channel.velocity(sample)
+                                             for channel in self.channels.values()]))
 
     def steering(self, tire: str, sample: SteeringSample) -> list[TireCycle]:
         """Give ``tire`` its road-wheel angle; return the cycles it completed."""
-        return self.channels[tire].steering(sample)
+        return self._release(self.channels[tire].steering(sample))
 
     def steering_message(self, samples: Sequence[tuple[str, SteeringSample]]) -> list[TireCycle]:
         """Give each (tire, angle) of one steering message; return the cycles, in stamp order."""
-        return in_stamp_order([self.channels[tire].steering(sample) for tire, sample in samples])
+        return self._release(in_stamp_order([self.channels[tire].steering(sample)
+                                             for tire, sample in samples]))
 
     def wheel_speed(self, tire: str, tag: Any, stamp: float, wheel_speed: float,
                     reason: str = '') -> list[TireCycle]:
         """Run one cycle of ``tire`` (see :meth:`TireChannel.wheel_speed`)."""
-        return self.channels[tire].wheel_speed(tag, stamp, wheel_speed, reason)
+        return self._release(self.channels[tire].wheel_speed(tag, stamp, wheel_speed, reason))
 
     def tread(self, tire: str, stamp: float, profile: TreadProfile) -> TirePass:
         """Invert one tread pass of ``tire``."""
@@ -599,10 +743,13 @@ class VehicleEstimator:
 
     def flush(self) -> list[TireCycle]:
         """Complete every waiting cycle of every tire; return them in stamp order."""
-        return in_stamp_order([channel.flush() for channel in self.channels.values()])
+        return self._release(in_stamp_order([channel.flush()
+                                             for channel in self.channels.values()]))
 
     def reset(self) -> None:
         """Return every tire's load and friction filters, and the load law, to their priors."""
+        for channel in self.channels.values():
+            channel.run_deferred()
         for channel in self.channels.values():
             channel.reset()
         if self.load_law is not None:
