@@ -23,7 +23,9 @@ Benchmark of offline re-estimation (``rubberfric evaluate``): real-time factor a
    ("around": what this package adds to the core; "core %" the rest), and the messages decoded
    with rosbags instead of the raw-CDR decoder; and with only the tire cycle replaced by a
    stored result ("free cycle": channels, synchronisation, tread passes and everything around
-   them as in a real run), the most any speed-up of the cycle alone could give.
+   them as in a real run), the most any speed-up of the cycle alone could give; and, taking
+   turns with it, the evaluation one cycle at a time (``offline.DEFERRED`` False: the 0.2
+   path, what the node runs), whose CPU time over the block path's is the "gain".
 2. Dask: the same eight bags on a LocalCluster of one and of two workers (127.0.0.1 only),
    each warmed up first; the speed-up is the ratio of the two wall times in this run.
 
@@ -119,6 +121,7 @@ def cycle_replaced():
     """
     from rubberfric_ros.core.estimation.estimator import TireEstimator
     saved = TireEstimator.cycle
+    saved_block = TireEstimator.cycle_block
     stored = {}
 
     def cycle(self, stamp, wheel_speed, velocity, steering=None):
@@ -126,10 +129,24 @@ def cycle_replaced():
             stored['result'] = saved(self, stamp, wheel_speed, velocity, steering)
         return stored['result']
     TireEstimator.cycle = cycle
+    # Blocks decline, so every cycle goes through the stored one.
+    TireEstimator.cycle_block = lambda self, *args: None
     try:
         yield
     finally:
         TireEstimator.cycle = saved
+        TireEstimator.cycle_block = saved_block
+
+
+@contextmanager
+def per_cycle():
+    """Evaluate one cycle at a time, as version 0.2 did (no deferred blocks)."""
+    saved = offline.DEFERRED
+    offline.DEFERRED = False
+    try:
+        yield
+    finally:
+        offline.DEFERRED = saved
 
 
 def rosbags_decoding(bag: Path) -> tuple[float, float]:
@@ -164,12 +181,20 @@ def real_time(bags: list[Path], repeat: int) -> None:
     """Print the real-time factor per bag (best of ``repeat``) and the cost breakdown."""
     print(f'== real-time factor, local engine, one core ({load()})')
     print(f'{"bag":<26}{"data [s]":>9}{"cycles":>8}{"wall [s]":>10}{"x real":>8}'
-          f'{"CPU [s]":>9}{"x real":>8}{"around [s]":>11}{"x real":>8}{"core %":>8}'
+          f'{"CPU [s]":>9}{"x real":>8}{"per-cycle CPU [s]":>18}{"x real":>8}{"gain":>6}'
+          f'{"around [s]":>11}{"x real":>8}{"core %":>8}'
           f'{"free cycle [s]":>15}{"x real":>8}')
-    total_data = total_wall = total_cpu = total_free = 0.0
+    total_data = total_wall = total_cpu = total_free = total_old = 0.0
     for bag in bags:
-        best = min((evaluate(bag) for _ in range(repeat)), key=lambda r: r[0])
-        wall, cpu, run = best
+        # The block path and the per-cycle path take turns, so load hits both alike.
+        runs, old_runs = [], []
+        for _ in range(repeat):
+            runs.append(evaluate(bag))
+            with per_cycle():
+                old_runs.append(evaluate(bag))
+        wall, cpu, run = min(runs, key=lambda r: r[0])
+        old = min(r[1] for r in old_runs)
+        total_old += old
         with estimator_replaced():
             around = min(evaluate(bag)[1] for _ in range(repeat))
         with cycle_replaced():
@@ -180,10 +205,12 @@ def real_time(bags: list[Path], repeat: int) -> None:
         total_cpu += cpu
         print(f'{bag.name:<26}{run.duration:>9.1f}{run.cycles:>8}{wall:>10.3f}'
               f'{run.duration / wall:>8.1f}{cpu:>9.3f}{run.duration / cpu:>8.1f}'
+              f'{old:>18.3f}{run.duration / old:>8.1f}{old / cpu:>6.2f}'
               f'{around:>11.3f}{run.duration / around:>8.1f}{100 * (1 - around / cpu):>8.0f}'
               f'{free:>15.3f}{run.duration / free:>8.1f}')
     print(f'{"all":<26}{total_data:>9.1f}{"":>8}{total_wall:>10.3f}'
           f'{total_data / total_wall:>8.1f}{total_cpu:>9.3f}{total_data / total_cpu:>8.1f}'
+          f'{total_old:>18.3f}{total_data / total_old:>8.1f}{total_old / total_cpu:>6.2f}'
           f'{"":>27}{total_free:>15.3f}{total_data / total_free:>8.1f}')
     slow, fast = rosbags_decoding(bags[0])
     print(f'decoding every message of {bags[0].name}: rosbags {slow * 1e3:.1f} ms, '

@@ -994,24 +994,28 @@ class TireEstimator:
         covariances = zip(*(np.asarray(col, dtype=float).tolist() for col in cov))
         raws = zip(v_long.tolist(), v_lat.tolist())
         out = []
-        kept = self._cycle_inputs
-        kept_accelerations = self._accelerations
-        for stamp, row, wrench, entries, raw, wheel_speed, mu, mu_hysteresis, note, \
-                flag, acceleration, patch_length in zip(
-                    stamps, rows, wrenches, covariances, raws, wheel.tolist(),
-                    mu_slide.tolist(), mu_h.tolist(), notes, clamped.tolist(), accelerations,
-                    length.tolist()):
-            fields_ = _built(FrictionFields, FRICTION_FIELD_NAMES, row)
-            if kept_accelerations and stamp <= kept_accelerations[-1][0]:
-                kept_accelerations.clear()
-            kept_accelerations.append((stamp, acceleration[0], acceleration[1]))
-            if kept and stamp <= kept[-1][0]:
-                kept.clear()
-            kept.append((stamp, raw, wheel_speed, self._cycle_patch(wrench[2], patch_length),
-                         mu, wrench[0], wrench[1], mu_hysteresis))
+        for stamp, row, wrench, entries, note, flag in zip(stamps, rows, wrenches, covariances,
+                                                         notes, clamped.tolist()):
             out.append(_built(CycleResult, _CYCLE_FIELD_NAMES, (
-                stamp, Status.OK, _built(Wrench, _WRENCH_FIELD_NAMES, wrench), fields_, note,
-                flag, bool(note), _built(WrenchCovariance, _COVARIANCE_FIELD_NAMES, entries))))
+                stamp, Status.OK, _built(Wrench, _WRENCH_FIELD_NAMES, wrench),
+                _built(FrictionFields, FRICTION_FIELD_NAMES, row), note, flag, bool(note),
+                _built(WrenchCovariance, _COVARIANCE_FIELD_NAMES, entries))))
+        # The stamps rise through the block, so only its first can clear what is kept, and
+        # only the last maxlen cycles stay.
+        kept = self._cycle_inputs
+        if kept and stamps[0] <= kept[-1][0]:
+            kept.clear()
+        kept_accelerations = self._accelerations
+        if kept_accelerations and stamps[0] <= kept_accelerations[-1][0]:
+            kept_accelerations.clear()
+        tail = slice(max(0, count - kept.maxlen), count)
+        kept_accelerations.extend((t, a[0], a[1]) for t, a in zip(stamps[tail],
+                                                                   accelerations[tail]))
+        kept.extend((t, raw, w, self._cycle_patch(r.wrench.fz, patch_length), mu, r.wrench.fx,
+                     r.wrench.fy, mu_hysteresis)
+                    for t, raw, w, r, patch_length, mu, mu_hysteresis in zip(
+                        stamps[tail], list(raws)[tail], wheel.tolist()[tail], out[tail],
+                        length.tolist()[tail], mu_slide.tolist()[tail], mu_h.tolist()[tail]))
         self._last = out[-1].friction
         if sigma > 0.0:
             self._transient = transient
