@@ -994,8 +994,8 @@ class TireEstimator:
         covariances = zip(*(np.asarray(col, dtype=float).tolist() for col in cov))
         raws = zip(v_long.tolist(), v_lat.tolist())
         out = []
-        for stamp, row, wrench, entries, note, flag in zip(stamps, rows, wrenches, covariances,
-                                                         notes, clamped.tolist()):
+        for stamp, row, wrench, entries, note, flag in zip(
+                stamps, rows, wrenches, covariances, notes, clamped.tolist()):
             out.append(_built(CycleResult, _CYCLE_FIELD_NAMES, (
                 stamp, Status.OK, _built(Wrench, _WRENCH_FIELD_NAMES, wrench),
                 _built(FrictionFields, FRICTION_FIELD_NAMES, row), note, flag, bool(note),
@@ -1009,8 +1009,8 @@ class TireEstimator:
         if kept_accelerations and stamps[0] <= kept_accelerations[-1][0]:
             kept_accelerations.clear()
         tail = slice(max(0, count - kept.maxlen), count)
-        kept_accelerations.extend((t, a[0], a[1]) for t, a in zip(stamps[tail],
-                                                                   accelerations[tail]))
+        kept_accelerations.extend((t, a[0], a[1])
+                                  for t, a in zip(stamps[tail], accelerations[tail]))
         kept.extend((t, raw, w, self._cycle_patch(r.wrench.fz, patch_length), mu, r.wrench.fx,
                      r.wrench.fy, mu_hysteresis)
                     for t, raw, w, r, patch_length, mu, mu_hysteresis in zip(
