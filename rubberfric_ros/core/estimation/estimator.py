@@ -920,7 +920,8 @@ class TireEstimator:
         v_long, v_lat = wheel_frame_velocity(vx, vy, yaw_rate, c.wheel_x, c.wheel_y, angle)
         state = slip_state(v_long, v_lat, wheel, c.effective_radius, c.min_speed)
         kinematic_ratio = state.slip_ratio
-        kinematic_angle = np.clip(state.slip_angle, -_MAX_SLIP_ANGLE, _MAX_SLIP_ANGLE)
+        kinematic_angle = np.maximum(np.minimum(state.slip_angle, _MAX_SLIP_ANGLE),
+                                     -_MAX_SLIP_ANGLE)
         slip_ratio, slip_angle = kinematic_ratio, kinematic_angle
         sliding, low_speed, centre_speed = (state.sliding_velocity, state.low_speed,
                                             state.wheel_centre_speed)
@@ -931,8 +932,8 @@ class TireEstimator:
                 moved = slip_state(v_long + bx, v_lat + by, wheel, c.effective_radius,
                                    c.min_speed)
                 slip_ratio = np.where(shifted, moved.slip_ratio, slip_ratio)
-                slip_angle = np.where(shifted, np.clip(moved.slip_angle, -_MAX_SLIP_ANGLE,
-                                                       _MAX_SLIP_ANGLE), slip_angle)
+                slip_angle = np.where(shifted, np.maximum(np.minimum(
+                    moved.slip_angle, _MAX_SLIP_ANGLE), -_MAX_SLIP_ANGLE), slip_angle)
                 sliding = np.where(shifted, moved.sliding_velocity, sliding)
                 low_speed = np.where(shifted, moved.low_speed, low_speed)
                 centre_speed = np.where(shifted, moved.wheel_centre_speed, centre_speed)

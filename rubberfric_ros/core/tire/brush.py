@@ -156,7 +156,7 @@ def _solve_u_newton(material, c, q):
         # h is increasing; the linear root 1 - c mu0 / q lies right of the true root.
         lo = np.zeros_like(c)
         with np.errstate(divide='ignore', invalid='ignore'):
-            hi = np.clip(1.0 - c * mu0 / q, 0.0, 1.0)
+            hi = np.minimum(np.maximum(1.0 - c * mu0 / q, 0.0), 1.0)
     else:
         lo, hi = _scan_bracket(terms, c, q)
     with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
