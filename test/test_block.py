@@ -38,7 +38,7 @@ from rubberfric_ros.core.estimation.covariance import (wrench_covariance,
                                                        wrench_covariance_block)
 from rubberfric_ros.core.estimation.estimator import (EstimatorConfig, SteeringSample,
                                                       TireEstimator, VelocitySample)
-from rubberfric_ros.core.estimation.vehicle import TireChannel
+from rubberfric_ros.core.estimation.vehicle import TireChannel, VehicleEstimator
 from rubberfric_ros.core.tire import brush
 from rubberfric_ros.core.tire.gim import ContactPatch
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
@@ -222,3 +222,57 @@ def test_channel_blocks_equal_cycles_on_a_bag(monkeypatch):
     bag = BAGS[0]
     per_cycle = _evaluate(bag, monkeypatch, False, math.inf)
     _same_tables(per_cycle, _evaluate(bag, monkeypatch, False, 2))
+
+
+def _drive(vehicle, events):
+    """Feed (kind, ...) events to a vehicle estimator; return every cycle it returned."""
+    out = []
+    for event in events:
+        kind = event[0]
+        if kind == 'wheel':
+            for tire in vehicle.tires:
+                out.extend(vehicle.wheel_speed(tire, event[1], event[1], event[2]))
+        elif kind == 'velocity':
+            out.extend(vehicle.velocity(VelocitySample(event[1], event[2], 0.2, 0.05)))
+        elif kind == 'stage':
+            for channel in vehicle.channels.values():
+                assert channel.stage(channel.config.with_parameters(event[1])) is None
+        elif kind == 'reset':
+            vehicle.reset()
+    out.extend(vehicle.flush())
+    return out
+
+
+def test_deferred_vehicle_equals_immediate_through_stage_and_reset(monkeypatch):
+    # Cycles deferred across a staged config, a reset and a low-speed stretch (declined
+    # blocks) come back in the same order with the same values.
+    monkeypatch.setattr(TireChannel, 'block_min', 2)
+    config = EstimatorConfig().with_parameters({'load_source': 'parameter',
+                                                'relaxation_length': 0.4})
+    events = []
+    for k in range(1500):
+        t = 1.0 + 0.002 * k
+        speed = 0.2 if 900 <= k < 1000 else 20.0 + 0.001 * k
+        if k % 5 == 0:
+            events.append(('velocity', t, speed))
+        events.append(('wheel', t, speed * 1.03 / 0.3))
+        if k == 400:
+            events.append(('stage', {'mu': 0.8}))
+        if k == 700:
+            events.append(('reset',))
+    results = {}
+    for deferred in (False, True):
+        vehicle = VehicleEstimator({'fl': config, 'rr': config})
+        vehicle.deferred = deferred
+        results[deferred] = _drive(vehicle, events)
+        assert not vehicle.held_tags()
+    immediate, later = results[False], results[True]
+    assert [(c.tire, c.tag, c.result.status) for c in later] == \
+        [(c.tire, c.tag, c.result.status) for c in immediate]
+    assert {c.result.status for c in immediate} >= {0, 1}      # OK and LOW_SPEED both seen
+    ok = [k for k, c in enumerate(immediate) if c.result.wrench is not None]
+    for field in ('fx', 'fy', 'mz'):
+        _close([getattr(later[k].result.wrench, field) for k in ok],
+               [getattr(immediate[k].result.wrench, field) for k in ok], field)
+    _close([later[k].result.friction.mu_peak for k in ok],
+           [immediate[k].result.friction.mu_peak for k in ok], 'mu_peak')
