@@ -45,11 +45,11 @@ from rubberfric_ros.core.tire.gim import (BrushResult, check_slip, CombinedResul
                                           linear_breakaway, pressure_shape,
                                           sliding_moment_share, sliding_share, slip_components)
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
-from scipy.special import cython_special
+from scipy.special import cython_special, hyp2f1 as _hyp2f1
 
 __all__ = ['BrushResult', 'CombinedResult', 'ContactPatch', 'Sensitivity', 'adhesion_strain_cap',
-           'breakaway', 'camber_force', 'combined_slip', 'combined_slip_floats',
-           'linear_stiffness',
+           'breakaway', 'camber_force', 'combined_slip', 'combined_slip_block',
+           'combined_slip_floats', 'linear_stiffness', 'sensitivity_block',
            'longitudinal_force', 'lateral_force', 'sensitivity', 'stress_profile']
 
 # Grid used to bracket the first breakaway root when tau(g)/g is not monotone increasing. For
@@ -155,10 +155,12 @@ def _solve_u_newton(material, c, q):
     if material.is_stiffening:
         # h is increasing; the linear root 1 - c mu0 / q lies right of the true root.
         lo = np.zeros_like(c)
-        hi = np.clip(1.0 - c * mu0 / q, 0.0, 1.0)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            hi = np.minimum(np.maximum(1.0 - c * mu0 / q, 0.0), 1.0)
     else:
         lo, hi = _scan_bracket(terms, c, q)
-    u = _newton_u(terms, c, q, lo, hi)
+    with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
+        u = _newton_breakaway(_ARRAYS, terms, c, q, None, hi, lo, hi)
     return np.where(slides, 0.0, np.where(c > 0, u, 1.0))
 
 
@@ -198,45 +200,120 @@ def _solve_u_table(material, c, q):
     return u
 
 
-def _h_and_slope(terms, c, q, u):
+def _breakaway_slope(terms, c, q, ratio, u):
+    """
+    Return h(u) = c phi(c u) - q r(u) and dh/du, for floats or arrays alike (B5, I1).
+
+    ``ratio`` None is the parabola (r = 1 - u with q = 4 mu p_m); otherwise ``ratio(u)``
+    returns r and dr/du of the pressure family (q = mu p0). The same operations in the same
+    order for a float and for every element of an array.
+    """
     g = c * u
-    x = g * g / 3.0
-    lx = np.log1p(x)
+    x1 = 1.0 + g * g / 3.0
     phi = 0.0
     dphi = 0.0
     for m, a in terms:
-        phi = phi + m * np.exp((a - 1.0) * lx)
+        phi = phi + m * x1 ** (a - 1.0)
         if a != 1.0:
-            dphi = dphi + m * (a - 1.0) * (2.0 * g / 3.0) * np.exp((a - 2.0) * lx)
-    return c * phi - q * (1.0 - u), c * c * dphi + q
+            dphi = dphi + m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
+    if ratio is None:
+        return c * phi - q * (1.0 - u), c * c * dphi + q
+    r, dr = ratio(u)
+    return c * phi - q * r, c * c * dphi - q * dr
 
 
-def _newton_u(terms, c, q, lo, hi):
-    u = hi.copy()
-    for _ in range(80):
-        h, dh = _h_and_slope(terms, c, q, u)
-        lo = np.where(h <= 0, u, lo)
-        hi = np.where(h >= 0, u, hi)
-        with np.errstate(divide='ignore', invalid='ignore'):
-            new = u - h / dh
-        bad = ~((new >= lo) & (new <= hi))
-        new = np.where(bad, 0.5 * (lo + hi), new)
-        step = np.abs(new - u)
-        u = new
-        if np.all((step <= _TOL) | (hi - lo <= _TOL)):
-            break
+class _FloatOps:
+    """The Newton kernel's branch operations on plain floats (one cycle, no numpy)."""
+
+    @staticmethod
+    def where(condition, a, b):
+        return a if condition else b
+
+    @staticmethod
+    def step(u, h, dh):
+        return u - h / dh if dh > 0 else -1.0
+
+    @staticmethod
+    def active(u):
+        return True
+
+    @staticmethod
+    def finish(active, done):
+        return active and not done
+
+    running = staticmethod(bool)
+
+
+class _ArrayOps:
+    """The same operations element by element on arrays (a block of cycles)."""
+
+    where = staticmethod(np.where)
+
+    @staticmethod
+    def step(u, h, dh):
+        return np.where(dh > 0, u - h / dh, -1.0)
+
+    @staticmethod
+    def active(u):
+        return np.ones(np.shape(u), dtype=bool)
+
+    @staticmethod
+    def finish(active, done):
+        return active & ~done
+
+    running = staticmethod(np.any)
+
+
+_FLOAT_OPS = _FloatOps()
+_ARRAYS = _ArrayOps()
+
+
+def _newton_breakaway(ops, terms, c, q, ratio, u, lo, hi, iterations=200):
+    """
+    Return the safeguarded Newton root of h (:func:`_breakaway_slope`) on [lo, hi] from ``u``.
+
+    The one breakaway iteration of the model: ``ops`` is :class:`_FloatOps` for one cycle and
+    :class:`_ArrayOps` for a block, where each element stops at the iterate where it alone
+    would have stopped, so a block gives every element the iterates of its own float solve.
+    A step leaving the bracket (or with dh <= 0) is replaced by bisection.
+    """
+    where, step, finish, any_ = ops.where, ops.step, ops.finish, ops.running
+    slope = _breakaway_slope
+    tol = _TOL
+    active = ops.active(u)
+    for _ in range(iterations):
+        h, dh = slope(terms, c, q, ratio, u)
+        lo = where(h <= 0, u, lo)
+        hi = where(h >= 0, u, hi)
+        new = step(u, h, dh)
+        new = where((lo <= new) & (new <= hi), new, 0.5 * (lo + hi))
+        done = (abs(new - u) <= tol) | (hi - lo <= tol)
+        u = where(active, new, u)
+        active = finish(active, done)
+        if not any_(active):
+            return u
     return u
 
 
 def _scan_bracket(terms, c, q):
     # First sign change of h on a grid of u: the adhesion zone ends at the first crossing.
     grid = _SCAN_GRID
-    h, _ = _h_and_slope(terms, c[..., None], q[..., None], grid)
+    h, _ = _breakaway_slope(terms, c[..., None], q[..., None], None, grid)
     positive = h >= 0
     positive[..., -1] = True
     first = np.argmax(positive, axis=-1)
     first = np.maximum(first, 1)
     return grid[first - 1], grid[first]
+
+
+def _scan_bracket_float(terms, c, q, ratio):
+    """Return _scan_bracket's (lo, hi) for one float (c, q), stopping at the first crossing."""
+    previous = 0.0
+    for point in _SCAN_GRID[1:].tolist():
+        if _breakaway_slope(terms, c, q, ratio, point)[0] >= 0:
+            return previous, point
+        previous = point
+    return 0.0, 1.0
 
 
 def _solve_u_scalar(material, c, q):
@@ -249,39 +326,8 @@ def _solve_u_scalar(material, c, q):
     if material.is_stiffening:
         lo, hi = 0.0, min(1.0, 1.0 - c * mu0 / q)
     else:
-        lo, hi = 0.0, 1.0
-        previous = 0.0
-        for point in _SCAN_GRID[1:].tolist():
-            if _h_scalar(terms, c, q, point)[0] >= 0:
-                lo, hi = previous, point
-                break
-            previous = point
-    u = hi
-    for _ in range(100):
-        h, dh = _h_scalar(terms, c, q, u)
-        if h <= 0:
-            lo = u
-        if h >= 0:
-            hi = u
-        new = u - h / dh if dh > 0 else -1.0
-        if not lo <= new <= hi:
-            new = 0.5 * (lo + hi)
-        if abs(new - u) <= _TOL or hi - lo <= _TOL:
-            return new
-        u = new
-    return u
-
-
-def _h_scalar(terms, c, q, u):
-    g = c * u
-    x1 = 1.0 + g * g / 3.0
-    phi = 0.0
-    dphi = 0.0
-    for m, a in terms:
-        phi += m * x1 ** (a - 1.0)
-        if a != 1.0:
-            dphi += m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
-    return c * phi - q * (1.0 - u), c * c * dphi + q
+        lo, hi = _scan_bracket_float(terms, c, q, None)
+    return _newton_breakaway(_FLOAT_OPS, terms, c, q, None, hi, lo, hi)
 
 
 def _sliding_share(u):
@@ -358,19 +404,6 @@ def _linear_breakaway_f(t, n):
     return u
 
 
-def _h_scalar_n(terms, c, q, n, u):
-    g = c * u
-    x1 = 1.0 + g * g / 3.0
-    phi = 0.0
-    dphi = 0.0
-    for m, a in terms:
-        phi += m * x1 ** (a - 1.0)
-        if a != 1.0:
-            dphi += m * (a - 1.0) * (2.0 * g / 3.0) * x1 ** (a - 2.0)
-    r, dr = _ratio_scalar(n, u)
-    return c * phi - q * r, c * c * dphi - q * dr
-
-
 def _solve_u_scalar_n(material, c, q, n, u_lin=None):
     """
     Return the first root u in [0, 1] of h(u) = c phi(c u) - q r(u), q = mu p0 [Pa] (I1, B5).
@@ -387,90 +420,15 @@ def _solve_u_scalar_n(material, c, q, n, u_lin=None):
         return 0.0
     terms = material._terms()
     lo, hi = 0.0, 1.0
+    ratio = functools.partial(_ratio_scalar, n)
     if material.is_stiffening:
         if u_lin is None:
             u_lin = _linear_breakaway_f(c * mu0 / q, n)
         hi = u = u_lin
     else:
-        previous = 0.0
-        for point in _SCAN_GRID[1:].tolist():
-            if _h_scalar_n(terms, c, q, n, point)[0] >= 0:
-                lo, hi = previous, point
-                break
-            previous = point
+        lo, hi = _scan_bracket_float(terms, c, q, ratio)
         u = hi
-    if len(terms) == 2:
-        return _newton_u_two_terms(terms, c, q, n, u, lo, hi)
-    return _newton_u_n(terms, c, q, n, u, lo, hi)
-
-
-def _newton_u_n(terms, c, q, n, u, lo, hi):
-    """Return the safeguarded Newton root of h on [lo, hi] from ``u`` (any number of terms)."""
-    for _ in range(200):
-        h, dh = _h_scalar_n(terms, c, q, n, u)
-        if h <= 0:
-            lo = u
-        if h >= 0:
-            hi = u
-        new = u - h / dh if dh > 0 else -1.0
-        if not lo <= new <= hi:
-            new = 0.5 * (lo + hi)
-        if abs(new - u) <= _TOL or hi - lo <= _TOL:
-            return new
-        u = new
-    return u
-
-
-def _newton_u_two_terms(terms, c, q, n, u, lo, hi):
-    """
-    Return _solve_u_scalar_n's Newton iteration for a two-term law, written out.
-
-    The same operations in the same order as _h_scalar_n and _ratio_scalar (so the same
-    iterates, bit for bit), without their calls and loops: this runs every cycle.
-    """
-    (m1, a1), (m2, a2) = terms
-    am1, am2 = a1 - 1.0, a2 - 1.0
-    bm1, bm2 = a1 - 2.0, a2 - 2.0
-    k = n * (n - 1.0)
-    nm1 = n - 1.0
-    expm1, log1p = math.expm1, math.log1p
-    cc = c * c
-    for _ in range(200):
-        g = c * u
-        x1 = 1.0 + g * g / 3.0
-        phi = m1 * x1 ** am1
-        dphi = 0.0
-        if a1 != 1.0:
-            dphi += m1 * am1 * (2.0 * g / 3.0) * x1 ** bm1
-        phi += m2 * x1 ** am2
-        if a2 != 1.0:
-            dphi += m2 * am2 * (2.0 * g / 3.0) * x1 ** bm2
-        if u < 1e-5:
-            r = 2.0 * n - 2.0 * k * u + (4.0 / 3.0) * k * (n - 2.0) * u * u
-            dr = -2.0 * k + (8.0 / 3.0) * k * (n - 2.0) * u
-        else:
-            if u < 0.5:
-                v = 1.0 - 2.0 * u
-                shape = -expm1(n * log1p(-2.0 * u))
-                dshape = 2.0 * n * v ** nm1
-            else:
-                v = 2.0 * u - 1.0
-                shape = 1.0 - v ** n
-                dshape = -2.0 * n * v ** nm1
-            r, dr = shape / u, (dshape * u - shape) / (u * u)
-        h = c * phi - q * r
-        dh = cc * dphi - q * dr
-        if h <= 0:
-            lo = u
-        if h >= 0:
-            hi = u
-        new = u - h / dh if dh > 0 else -1.0
-        if not lo <= new <= hi:
-            new = 0.5 * (lo + hi)
-        if abs(new - u) <= _TOL or hi - lo <= _TOL:
-            return new
-        u = new
-    return u
+    return _newton_breakaway(_FLOAT_OPS, terms, c, q, ratio, u, lo, hi)
 
 
 def _solve_u_n(material, c, q, n):
@@ -1143,3 +1101,99 @@ def _secant_root_scalar(terms, target, g_end):
 @functools.lru_cache(maxsize=256)
 def _strain_cap_cached(material, tau):
     return _shear_strain_scalar(material, tau)
+
+
+# --- a block of cycles: each its own load, contact length, friction and slip --------------
+
+def combined_slip_block(material: LopezPamies, normal_load, length, width: float,
+                        tread_thickness: float, slip_ratio, slip_angle, mu,
+                        pressure_exponent: float = gim.PARABOLA, camber: float = 0.0,
+                        radius: float = 0.4064) -> tuple[np.ndarray, ...]:
+    """
+    Return (Fx, Fy [N], Mz [N m], u_b [-]) of :func:`combined_slip_floats` for a block.
+
+    ``normal_load`` [N], ``length`` [m], ``slip_ratio`` [-], ``slip_angle`` [rad] and ``mu``
+    [-] are arrays of one block of cycles (a patch per cycle); ``width``, ``tread_thickness``
+    [m], the pressure exponent and ``camber`` [rad] are the tire's. The parabola runs as numpy
+    over the block with the breakaway kernel the float path uses (each cycle its own
+    iterates) and the float path's closed forms in the same order: equal to the per-cycle
+    results within 1e-12 relative (numpy's vector functions may differ from libm's in the last
+    bit). The pressure family and camber run the float path cycle by cycle. Raises ValueError
+    as the float path does for any cycle.
+    """
+    s = np.asarray(slip_ratio, dtype=float)
+    alpha = np.asarray(slip_angle, dtype=float)
+    mu = np.asarray(mu, dtype=float)
+    fz = np.asarray(normal_load, dtype=float)
+    length = np.asarray(length, dtype=float)
+    if not (np.all(np.abs(s) <= 1.0) and np.all(np.abs(alpha) < 0.5 * math.pi)
+            and np.all(np.isfinite(mu) & (mu > 0))) or not abs(camber) < 0.5 * math.pi:
+        bad = next(k for k in range(s.size) if not (abs(s[k]) <= 1.0
+                   and abs(alpha[k]) < 0.5 * math.pi and math.isfinite(mu[k]) and mu[k] > 0))
+        raise ValueError(f'cycle {bad} of the block: slip_ratio {s[bad]!r}, slip_angle '
+                         f'{alpha[bad]!r}, mu {mu[bad]!r} outside the domain of the model')
+    if pressure_exponent != gim.PARABOLA or camber != 0.0:
+        rows = [_combined_floats(material, ContactPatch.trusted(
+                    a, 1.0, width, b, tread_thickness, radius, pressure_exponent),
+                    x, y, z, camber, strain_cap=False)
+                for a, b, x, y, z in zip(fz.tolist(), length.tolist(), s.tolist(),
+                                         alpha.tolist(), mu.tolist())]
+        out = np.array(rows, dtype=float).reshape(-1, 6)
+        return out[:, 0], out[:, 1], out[:, 2], out[:, 3]
+    sa = np.tan(alpha) * np.where(s > 0, 1.0 - s, 1.0)
+    magnitude = np.hypot(s, sa)
+    moving = magnitude >= _TINY_SLIP
+    p_m = 1.5 * fz / (width * length)
+    q = 4.0 * mu * p_m
+    c = np.where(moving, magnitude * length / tread_thickness, 0.0)
+    u = _solve_u_newton(material, c, q)
+    g = c * u
+    x = g * g / 3.0
+    energy = 0.0
+    moment_integral = 0.0
+    for m, a in material._terms():
+        energy = energy + 1.5 * m / a * np.expm1(a * np.log1p(x))
+        moment_integral = moment_integral + m * g ** 3 / 3.0 * (
+            1.0 if a == 1.0 else _hyp2f1(1.0 - a, 1.5, 2.5, -x))
+    mu_fz = mu * fz
+    with np.errstate(divide='ignore', invalid='ignore'):
+        force = width * length * energy / c + mu_fz * (1.0 - 3.0 * u * u + 2.0 * u ** 3)
+        moment = width * length * length * (energy / (2.0 * c) - moment_integral / (c * c)) \
+            - 1.5 * length * mu_fz * (u * (1.0 - u)) ** 2
+        cos_t, sin_t = s / magnitude, sa / magnitude
+    fx = np.where(moving, force * cos_t, 0.0)
+    fy = np.where(moving, force * sin_t, 0.0)
+    mz = np.where(moving, moment * sin_t, 0.0)
+    return fx, fy, mz, np.where(moving, u, 1.0)
+
+
+def sensitivity_block(normal_load, length, slip_ratio, slip_angle, mu, adhesion_fraction,
+                      pressure_exponent: float = gim.PARABOLA) -> tuple[np.ndarray, ...]:
+    """
+    Return :func:`sensitivity`'s six derivatives as arrays for a block without camber (I8).
+
+    (fx_mu, fy_mu [N], mz_mu [N m], fx_fz, fy_fz [-], mz_fz [m]), from each cycle's load
+    [N], contact length [m], slip, friction and breakaway (the closed forms of
+    :func:`sensitivity`, in its order of operations).
+    """
+    s = np.asarray(slip_ratio, dtype=float)
+    fz = np.asarray(normal_load, dtype=float)
+    mu = np.asarray(mu, dtype=float)
+    u = np.asarray(adhesion_fraction, dtype=float)
+    sa = np.tan(np.asarray(slip_angle, dtype=float)) * np.where(s > 0, 1.0 - s, 1.0)
+    magnitude = np.hypot(s, sa)
+    moving = magnitude >= _TINY_SLIP
+    if pressure_exponent == gim.PARABOLA:
+        share = 1.0 - 3.0 * u * u + 2.0 * u * u * u
+        moment_share = -1.5 * (u * (1.0 - u)) ** 2
+    else:
+        n = pressure_exponent
+        share = np.array([_share_f(v, n) for v in u.tolist()])
+        moment_share = np.array([_moment_share_f(v, n) for v in u.tolist()])
+    with np.errstate(divide='ignore', invalid='ignore'):
+        cos_t, sin_t = s / magnitude, sa / magnitude
+    fx_mu = np.where(moving, fz * share * cos_t, 0.0)
+    fy_mu = np.where(moving, fz * share * sin_t, 0.0)
+    mz_mu = np.where(moving, fz * np.asarray(length, dtype=float) * moment_share * sin_t, 0.0)
+    k = mu / fz
+    return fx_mu, fy_mu, mz_mu, k * fx_mu, k * fy_mu, k * mz_mu
