@@ -208,11 +208,15 @@ def _same_tables(reference, other):
 
 @pytest.mark.slow
 @pytest.mark.parametrize('bag', BAGS, ids=[b.name for b in BAGS])
-def test_deferred_blocks_equal_cycles_on_the_bundled_bags(bag, monkeypatch):
-    # What rubberfric evaluate runs (ready cycles deferred, blocks between tread passes)
-    # against one cycle at a time as the node runs them: every row, every column.
-    per_cycle = _evaluate(bag, monkeypatch, False, math.inf)
-    _same_tables(per_cycle, _evaluate(bag, monkeypatch, True))
+def test_deferred_blocks_equal_cycles_on_the_bundled_bags(bag, monkeypatch, bundled_offline):
+    # What rubberfric evaluate runs (ready cycles deferred, blocks between tread passes; the
+    # session's shared run of the bag, which the other bundled-bag tests judge) against one
+    # cycle at a time as the node runs them: every row, every column.
+    assert offline.DEFERRED and TireChannel.block_min < math.inf
+    shared = bundled_offline(bag.name)
+    deferred = (pq.read_table(io.BytesIO(shared['cycles'])),
+                pq.read_table(io.BytesIO(shared['passes'])))
+    _same_tables(_evaluate(bag, monkeypatch, False, math.inf), deferred)
 
 
 @pytest.mark.slow
