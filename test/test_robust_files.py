@@ -466,8 +466,11 @@ def test_disk_full_mid_write_leaves_nothing_that_looks_complete(command, limit, 
     the second does not: what is left is complete PNGs only (each one opens), no partial one.
     """
     out = tmp_path / 'out'
+    # No bytecode written under the cap: CPython writes a cut-short .pyc without an error
+    # when the limit stops the write (and renames it into the shared cache, build/pycache).
     done = subprocess.run([console_script('rubberfric'), *OUTPUT_COMMANDS[command](out)],
-                          capture_output=True, text=True, timeout=300, env=child_env(),
+                          capture_output=True, text=True, timeout=300,
+                          env=child_env(PYTHONDONTWRITEBYTECODE='1'),
                           preexec_fn=_limited(limit), stdin=subprocess.DEVNULL)
     assert_one_clear_line(done.returncode, done.stderr, words=(f'rubberfric {command}',))
     if command == 'synth':
