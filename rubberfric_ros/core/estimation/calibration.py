@@ -19,7 +19,8 @@ The calibration a vehicle's estimators learned from the drive, and the parameter
 standard deviation; NaN for what is not learned): the vehicle mass and each tire's load-law
 slope (:mod:`.load_law`, with ``vehicle_mass``), the static load and the load transfer of the
 load filter, the static friction level and the fall of the sliding friction with sliding
-speed (I12), and the relative bias of the friction passes. :func:`calibrated_parameters`
+speed (I12), the tread sensor's gain (with ``tread_gain_std`` above 0), and the relative bias
+of the friction passes. :func:`calibrated_parameters`
 turns it into the parameters a node starts from (the slope, the transfer, the fall and the
 mass as the new priors, their standard deviations as the new prior widths), which
 :func:`rubberfric_ros.support.calibration_file.parameters_document` writes as a parameters
@@ -109,8 +110,12 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
         if law is not None:
             theta, variance = law.thetas()[name]
             values.update(load_law_exponent=theta, load_law_exponent_std=_std(variance))
+        gain, gain_variance = estimator.tread_gain()
         bias, bias_variance = estimator.friction_bias()
-        if math.isfinite(bias):
+        if math.isfinite(gain_variance):
+            # The sensor's gain, a state of its own (learned from the adhesion slopes).
+            values.update(tread_gain=gain, tread_gain_std=_std(gain_variance))
+        elif math.isfinite(bias):
             # The friction passes read (1 + L b) too high: b is the tread's gain error as far
             # as it is one (the pressure shape's share is not told apart from it).
             values.update(tread_gain=1.0 + bias, tread_gain_std=_std(bias_variance))
@@ -132,7 +137,8 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
     Only learned values are written: the load-law slope (and its standard deviation, all of
     it the tire's own now: ``load_law_tire_std`` 0), the load transfer as the load filter's
     prior, the fall of the sliding friction with sliding speed (``mu_fall``, ``mu_fall_std``:
-    the tread's; the static level is the road's and is not kept), and ``vehicle_mass`` under
+    the tread's; the static level is the road's and is not kept), the tread sensor's gain
+    (``tread_gain``, ``tread_gain_std``), and ``vehicle_mass`` under
     the node (key ``None``) when it was learned.
     """
     out: dict = {}
@@ -145,6 +151,10 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
         if math.isfinite(cal.load_transfer_x):
             own['load_transfer_x'] = float(cal.load_transfer_x)
             own['load_transfer_y'] = float(cal.load_transfer_y)
+        if math.isfinite(cal.tread_gain) and math.isfinite(cal.tread_gain_std):
+            # The gain is the sensor's: it restarts where it was, as sure as it was.
+            own['tread_gain'] = float(min(max(cal.tread_gain, 0.5), 2.0))
+            own['tread_gain_std'] = float(min(max(cal.tread_gain_std, 1e-4), 0.5))
         if math.isfinite(cal.sliding_fall):
             # The fall is the tread's (the road's level is not: it is not kept).
             own['mu_fall'] = float(min(max(cal.sliding_fall, -2.0), 2.0))

@@ -56,14 +56,15 @@ from rubberfric_ros.core.estimation.covariance import wrench_covariance, WrenchC
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
 from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
                                                     load_contact_length, load_slope, LoadFilter,
-                                                    OffsetFilter, Verdict)
+                                                    GainFilter, OffsetFilter, Verdict)
 from rubberfric_ros.core.estimation.kinematics import (slip_state_floats,
                                                        wheel_frame_velocity_floats)
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
                                                      law_variance, LawSchedule, LoadMeasurement)
 from rubberfric_ros.core.estimation.params import check_value, PARAMETERS, PARAMETERS_BY_NAME
-from rubberfric_ros.core.estimation.tread import (analyse_profile, CorrelationMoments,
-                                                  ProfileResult, TreadProfile, TreadStatus)
+from rubberfric_ros.core.estimation.tread import (adhesion_slopes, analyse_profile,
+                                                  CorrelationMoments, ProfileResult,
+                                                  scaled_profile, TreadProfile, TreadStatus)
 from rubberfric_ros.core.friction.flash import ThermalProperties
 from rubberfric_ros.core.friction.friction_table import FrictionTable
 from rubberfric_ros.core.friction.hysteresis import SinusoidSurface
@@ -100,6 +101,15 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
                 'load_transfer_x', 'load_transfer_y', 'load_law_exponent_std',
                 'load_law_tire_std')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
+_GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk')
+# What a pass's kinematic slip angle is not known better than, beyond its velocity: the
+# carcass's relaxation lag, the sensor's velocity noise and its offset's error [rad], plus a
+# share of the slip (transients, a pressure that lets the leading edge slide) [-].
+_GAIN_SLIP_NOISE = 0.002
+_GAIN_SLIP_SHARE = 0.1
+# Passes whose kinematic slip angle is smaller than this [rad] say little about the gain and
+# much about what the slope's noise model misses: not used.
+_GAIN_MIN_SLIP = 0.003
 # A pass updates the velocity offset only with a cycle at most this old [s] (its model force),
 # and the Jacobian is taken by central differences of this velocity step [m/s].
 _OFFSET_MAX_AGE = 0.02
@@ -198,6 +208,9 @@ class EstimatorConfig:
     velocity_bias_std: float = _DEFAULTS['velocity_bias_std']
     velocity_bias_walk: float = _DEFAULTS['velocity_bias_walk']
     force_model_error: float = _DEFAULTS['force_model_error']
+    tread_gain: float = _DEFAULTS['tread_gain']
+    tread_gain_std: float = _DEFAULTS['tread_gain_std']
+    tread_gain_walk: float = _DEFAULTS['tread_gain_walk']
     lopez_pamies_mu1: float = _DEFAULTS['lopez_pamies.mu1']
     lopez_pamies_mu2: float = _DEFAULTS['lopez_pamies.mu2']
     lopez_pamies_alpha1: float = _DEFAULTS['lopez_pamies.alpha1']
@@ -503,7 +516,9 @@ class PreparedPass:
     ``pressure_variance`` [-] the relative variance of the pressure scale p0 ~ Fz / l it was
     inverted with (of this pass's own contact length, or of the filter's load),
     ``calibrated_load`` [N] the load of its contact length through the calibrated chord before
-    the learned load-law slope (NaN when it measured none).
+    the learned load-law slope (NaN when it measured none), ``slopes`` the adhesion zone's
+    reported deformation slopes (s_x, s_y, their variances) before the gain is taken out
+    (None: not measured), ``lateral`` whether the sensor reported a lateral axis.
     """
 
     result: TreadResult
@@ -511,6 +526,8 @@ class PreparedPass:
     load: float
     pressure_variance: float = 0.0
     calibrated_load: float = math.nan
+    slopes: Optional[tuple] = None
+    lateral: bool = False
 
 
 class TireEstimator:
@@ -606,6 +623,10 @@ class TireEstimator:
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _OFFSET_INPUTS):
             self._offset = OffsetFilter(config.velocity_bias_std, config.velocity_bias_walk)
             self._cycle_inputs = deque(maxlen=_ACCELERATION_HISTORY)
+        if old is None or any(getattr(config, n) != getattr(old, n) for n in _GAIN_INPUTS):
+            self._gain = GainFilter(config.tread_gain, config.tread_gain_std,
+                                    config.tread_gain_walk)
+            self.gain_updates: Counter = Counter()
         if old is None or config.relaxation_length != old.relaxation_length:
             self._transient = None
 
@@ -621,6 +642,7 @@ class TireEstimator:
         self.law_schedule.reset()
         self._friction.reset()
         self._offset.reset()
+        self._gain.reset()
         self._cycle_inputs.clear()
         self._transient = None
         self._accelerations.clear()
@@ -721,6 +743,16 @@ class TireEstimator:
         if isinstance(mu, float):
             return level, variance, min(max(mu, _MU_RANGE[0]), _MU_RANGE[1]), mu_variance
         return level, variance, np.clip(mu, *_MU_RANGE), mu_variance
+
+    def tread_gain(self, stamp: float = math.inf) -> tuple[float, float]:
+        """
+        Return the tread sensor's gain G [-] the passes are divided by, and its variance.
+
+        The variance is NaN when G is not learned (``tread_gain_std`` 0: the parameter).
+        """
+        self._apply_pending()
+        gain, variance = self._gain.at(stamp)
+        return gain, variance if self._gain.enabled else math.nan
 
     def velocity_offset(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the estimated wheel-velocity offset (v_long, v_lat) [m/s] at ``stamp`` (I10)."""
@@ -985,9 +1017,17 @@ class TireEstimator:
             # The filter's load and the parameter length are independent of this pass.
             pressure_variance = fz_variance / (fz * fz) if fz_variance == fz_variance \
                 and fz > 0.0 else 0.0
-        result = analyse_profile(self._material, profile, c.tread_thickness, c.contact_width,
-                                 fz, length, c.pressure_exponent, self._noise_correlation(),
+        # The sensor reports G times the deformation: taken out before anything uses it.
+        gain = self._gain.at(stamp)[0]
+        result = analyse_profile(self._material, scaled_profile(profile, gain),
+                                 c.tread_thickness, c.contact_width, fz, length,
+                                 c.pressure_exponent, self._noise_correlation(),
                                  2.0 * c.unloaded_radius)
+        slopes = None
+        if self._gain.enabled and result.status != TreadStatus.INVALID_INPUT:
+            # The reported slopes, before the gain: what the gain filter measures.
+            slopes = adhesion_slopes(profile, result.contact_length, result.breakaway,
+                                     result.noise_correlation)
         wrench = None
         if result.status != TreadStatus.INVALID_INPUT:
             wrench = Wrench(float(result.fx), float(result.fy), fz, float(result.mz))
@@ -999,7 +1039,8 @@ class TireEstimator:
                            mu_estimate_variance=level_variance)
         return PreparedPass(TreadResult(stamp, Status(int(result.status)), wrench, friction,
                                         result.reason, result, '', measured),
-                            measured_variance, fz, pressure_variance, calibrated)
+                            measured_variance, fz, pressure_variance, calibrated, slopes,
+                            bool(np.any(np.asarray(profile.lateral, dtype=float) != 0.0)))
 
     def apply_pass(self, prepared: 'PreparedPass') -> str:
         """
@@ -1035,6 +1076,7 @@ class TireEstimator:
         if update:
             self._observe('level', stamp, self._friction)
         self._update_offset(stamp, profile)
+        self._update_gain(stamp, prepared)
         return update
 
     def _observe(self, kind: str, stamp: float, filter_) -> None:
@@ -1092,6 +1134,37 @@ class TireEstimator:
         jacobian = ((columns[0][0], columns[1][0]), (columns[0][1], columns[1][1]))
         noise = (self._config.force_model_error * patch.normal_load) ** 2
         self._offset.update(stamp, (result.fx - fx, result.fy - fy), jacobian, noise)
+
+    def _update_gain(self, stamp: float, prepared: 'PreparedPass') -> None:
+        """
+        Update the tread sensor's gain from this pass's adhesion slope (tread_gain).
+
+        A sticking bristle's deformation grows with the distance from the leading edge at the
+        theoretical slip (Pacejka sec. 3.2): laterally ``-v_y / V_c`` with ``V_c = omega R_e``
+        the circumferential speed, known from the wheel speed and the velocity (plus its
+        estimated offset) of the pass's cycle. The reported slope is G times that. The lateral
+        axis is used: its slip does not depend on the rolling radius, whose error would
+        dominate a longitudinal slip near free rolling.
+        """
+        if prepared.slopes is None or not prepared.lateral:
+            return
+        inputs = self._cycle_at(stamp)
+        if inputs is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
+            return
+        cycle_stamp, raw, wheel_speed = inputs[:3]
+        b = self._offset.at(cycle_stamp)
+        vc = wheel_speed * self._config.effective_radius
+        if not abs(vc) > self._config.min_speed:
+            return
+        slip = -(raw[1] + b[1]) / abs(vc)
+        if not abs(slip) >= _GAIN_MIN_SLIP:
+            return
+        gain = self._gain.at(stamp)[0]
+        slope, slope_variance = prepared.slopes[1], prepared.slopes[3]
+        variance = slope_variance + gain * gain * (
+            _GAIN_SLIP_NOISE ** 2 + (_GAIN_SLIP_SHARE * slip) ** 2)
+        verdict = self._gain.update(stamp, slope, slip, variance)
+        self.gain_updates[verdict.value] += 1
 
     def _update_friction(self, stamp: float, result: ProfileResult,
                          pressure_variance: float) -> str:

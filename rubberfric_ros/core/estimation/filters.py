@@ -48,7 +48,7 @@ from typing import Optional
 
 __all__ = ['LevelFilter', 'LevelState', 'BiasedLevelFilter', 'BiasedLevelState', 'Verdict',
            'FallingLevelFilter', 'FallingLevelState',
-           'LoadFilter', 'LoadState',
+           'LoadFilter', 'LoadState', 'GainFilter',
            'contact_length_load', 'load_contact_length', 'load_slope']
 
 # Snapshots kept per filter (a cycle waits a few ms for its inputs; passes come every ~0.1 s).
@@ -1057,3 +1057,111 @@ def _transformed(a: tuple, matrix: tuple, r: float, gain: tuple) -> tuple:
     n01 = g00 * g10 * m00 + (g00 * g11 + g01 * g10) * m01 + g01 * g11 * m11 + k0 * k1 * r
     n11 = g10 ** 2 * m00 + 2.0 * g10 * g11 * m01 + g11 ** 2 * m11 + k1 * k1 * r
     return (n00, n01), (n01, n11)
+
+
+class GainFilter:
+    """
+    Kalman filter of one slowly drifting calibration value x (a random walk) seen linearly.
+
+    Used for the tread sensor's gain G [-] (reported / true deformation): a pass's measured
+    adhesion slope is ``z = h x + noise`` with ``h`` the kinematic theoretical slip of its cycle
+    (see :meth:`~.estimator.TireEstimator.apply_pass`). ``prior`` and ``prior_std`` the start
+    (std 0: nothing is learned, x stays the prior), ``walk`` [1/sqrt(s)] lets x follow a real
+    change (its variance grows by walk^2 per second, never beyond the prior's); an innovation
+    beyond ``gate`` standard deviations is rejected, and ``reinit_count`` consecutive rejected
+    measurements that agree with each other restart x at their mean with the prior variance.
+    """
+
+    def __init__(self, prior: float, prior_std: float, walk: float, gate: float = 3.0,
+                 reinit_count: int = 5) -> None:
+        """Create the filter at the prior; raise ValueError on a non-finite or negative input."""
+        for name, value in (('prior', prior), ('prior_std', prior_std), ('walk', walk),
+                            ('gate', gate)):
+            if not math.isfinite(value) or (name != 'prior' and value < 0.0):
+                raise ValueError(f'{name} must be finite (and >= 0), got {value!r}')
+        if reinit_count < 1:
+            raise ValueError(f'reinit_count must be >= 1, got {reinit_count!r}')
+        self.prior = float(prior)
+        self.prior_variance = float(prior_std) ** 2
+        self.walk_variance = float(walk) ** 2
+        self.gate = float(gate)
+        self.reinit_count = int(reinit_count)
+        self.reset()
+
+    def reset(self) -> None:
+        """Return to the prior."""
+        self.value = self.prior
+        self.variance = self.prior_variance
+        self.stamp = -math.inf
+        self.updates = 0
+        self.rejected = 0
+        self.last_innovation = math.nan
+        self.last_innovation_variance = math.nan
+        self.last_gated = False
+        self._pending: list = []
+        self._history: deque = deque([(-math.inf, self.value, self.variance)], maxlen=_HISTORY)
+
+    @property
+    def enabled(self) -> bool:
+        """Return whether anything is learned (a prior variance above 0)."""
+        return self.prior_variance > 0.0
+
+    def at(self, stamp: float) -> tuple[float, float]:
+        """
+        Return (x, its variance) of the latest update at or before ``stamp`` [s].
+
+        The variance has grown by the random walk since that update (``stamp`` inf: the
+        latest update's own variance).
+        """
+        for kept, value, variance in reversed(self._history):
+            if kept <= stamp:
+                grown = variance + self.walk_variance * (stamp - kept) \
+                    if math.isfinite(kept) and math.isfinite(stamp) else variance
+                return value, min(grown, self.prior_variance)
+        return self._history[0][1], self._history[0][2]
+
+    def update(self, stamp: float, z: float, h: float, variance: float) -> Verdict:
+        """
+        Take one measurement ``z = h x`` with noise ``variance``; return what was done.
+
+        Measurements with ``h = 0``, a non-finite input or when nothing is learned change
+        nothing (REJECTED is not counted then: there was nothing to judge).
+        """
+        if not (self.enabled and math.isfinite(z) and math.isfinite(h) and h != 0.0
+                and math.isfinite(variance) and variance >= 0.0):
+            return Verdict.REJECTED
+        p = self.variance
+        if math.isfinite(self.stamp):
+            p = min(p + self.walk_variance * max(0.0, stamp - self.stamp), self.prior_variance)
+        innovation = z - h * self.value
+        s = h * h * p + variance
+        self.last_innovation, self.last_innovation_variance = innovation, s
+        self.stamp = max(self.stamp, stamp)
+        self.last_gated = innovation * innovation > self.gate * self.gate * s
+        if self.last_gated:
+            self.variance = p
+            self.rejected += 1
+            self._pending.append((z / h, variance / (h * h)))
+            if len(self._pending) < self.reinit_count:
+                self._history.append((self.stamp, self.value, self.variance))
+                return Verdict.REJECTED
+            # A run of rejected measurements: a real change if they agree with each other.
+            weights = [1.0 / v if v > 0.0 else 1e300 for _, v in self._pending]
+            mean = sum(w * x for w, (x, _) in zip(weights, self._pending)) / sum(weights)
+            spread = sum((x - mean) ** 2 / max(v, 1e-300) for x, v in self._pending)
+            count = len(self._pending)
+            self._pending = []
+            if spread > self.gate * self.gate * count:
+                self._history.append((self.stamp, self.value, self.variance))
+                return Verdict.REJECTED
+            self.value, self.variance = mean, self.prior_variance
+            self.updates += 1
+            self._history.append((self.stamp, self.value, self.variance))
+            return Verdict.REINITIALISED
+        self._pending = []
+        k = h * p / s
+        self.value += k * innovation
+        self.variance = (1.0 - k * h) * p
+        self.updates += 1
+        self._history.append((self.stamp, self.value, self.variance))
+        return Verdict.ACCEPTED

@@ -208,6 +208,15 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'offset estimated [m/s]', 'velocity_bias'),
     _f('velocity_bias_walk', 0.005, 0.0, 10.0, 'random-walk rate of that offset: its standard '
        'deviation grows by this times sqrt(time) [m/s/sqrt(s)]', 'velocity_bias'),
+    # Tread sensor's gain, learned from the adhesion zone's slope against the kinematic slip.
+    _f('tread_gain', 1.0, 0.5, 2.0, "the tread sensor's gain G (reported / true deformation) at "
+       'start (a saved calibration); every pass is divided by the learned G before it is used '
+       '[-]', 'tread_gain'),
+    _f('tread_gain_std', 0.0, 0.0, 0.5, 'prior standard deviation of G: a state learned from '
+       "the adhesion zone's lateral slope against the kinematic slip angle of its cycle; "
+       '0 = G stays tread_gain [-]', 'tread_gain'),
+    _f('tread_gain_walk', 0.002, 0.0, 1.0, 'random-walk rate of G: its standard deviation grows '
+       'by this times sqrt(time) [1/sqrt(s)]', 'tread_gain'),
     _f('force_model_error', 0.015, 1.0e-4, 1.0, "standard deviation of the brush model's force "
        "against a tread pass's measured force, relative to Fz; also the floor of force_x_std "
        'and force_y_std [-]', 'velocity_bias'),

@@ -53,7 +53,8 @@ from rubberfric_ros.core.tire.gim import PARABOLA, pressure_shape
 from scipy import special
 
 __all__ = ['TreadProfile', 'TreadStatus', 'ProfileResult', 'ShearMaterial', 'CorrelationMoments',
-           'validate_profile', 'analyse_profile', 'estimate_noise_correlation',
+           'validate_profile', 'analyse_profile', 'estimate_noise_correlation', 'adhesion_slopes',
+           'scaled_profile',
            'MIN_SLIDING_SAMPLES', 'RHO_MIN', 'RHO_MAX']
 
 # A sliding zone needs enough samples to tell the parabola of mu p from the adhesion line.
@@ -179,6 +180,68 @@ def validate_profile(profile: TreadProfile, default_length: float,
     if last > length * (1.0 + 1e-6) + 1e-9:
         return f'profile reaches {last:g} m, beyond the contact length {length:g} m'
     return None
+
+
+def scaled_profile(profile: TreadProfile, gain: float) -> TreadProfile:
+    """
+    Return ``profile`` with its deformation divided by the sensor's gain ``gain`` [-].
+
+    The gain is reported / true deformation; the sample variance scales with its square. A
+    gain of exactly 1 returns ``profile`` itself (the same object, bit for bit).
+    """
+    if gain == 1.0:
+        return profile
+    return TreadProfile(profile.contact_length, profile.x_start, profile.x_increment,
+                        np.asarray(profile.longitudinal, dtype=float) / gain,
+                        np.asarray(profile.lateral, dtype=float) / gain,
+                        profile.variance / (gain * gain))
+
+
+def adhesion_slopes(profile: TreadProfile, length: float, breakaway: float,
+                    noise_correlation: float = 0.0) -> Optional[tuple]:
+    """
+    Return the deformation slopes (s_x, s_y) [-] of the adhesion zone and their variances.
+
+    In the adhesion zone a bristle's tip sticks to the road from the leading edge on, so its
+    deformation grows as ``d_c = s_c xi`` with ``s_c`` the theoretical slip (Pacejka, *Tire and
+    Vehicle Dynamics*, sec. 3.2; the brush model's B5): the slope times the sensor's gain is
+    what a sensor reports. Fitted by least squares with an intercept (an edge detected a little
+    off shifts xi, not the slope) on the samples strictly inside the patch and before
+    ``breakaway`` [m] (NaN: all adhesion). The variances come from the sample ``variance``
+    (from the residuals when it is 0), inflated by ``(1 + rho) / (1 - rho)`` for AR(1) noise of
+    lag-1 correlation ``noise_correlation``. None when fewer than 4 samples are in adhesion or
+    the profile is invalid. ``length`` [m] is the patch length the pass was analysed with.
+    """
+    lon = np.asarray(profile.longitudinal, dtype=float)
+    lat = np.asarray(profile.lateral, dtype=float)
+    if lat.size == 0:
+        lat = np.zeros_like(lon)
+    xi = profile.x_start + profile.x_increment * np.arange(lon.size)
+    end = breakaway if math.isfinite(breakaway) else length
+    keep = (xi > 0.0) & (xi < min(end, length))
+    n = int(np.count_nonzero(keep))
+    if n < 4:
+        return None
+    x = xi[keep]
+    xc = x - np.mean(x)
+    sxx = float(np.dot(xc, xc))
+    if not sxx > 0.0:
+        return None
+    rho = min(max(float(noise_correlation), RHO_MIN), RHO_MAX)
+    inflation = (1.0 + rho) / (1.0 - rho)
+    out = []
+    for d in (lon[keep], lat[keep]):
+        slope = float(np.dot(xc, d) / sxx)
+        if profile.variance > 0.0:
+            noise = profile.variance
+        else:
+            residual = d - np.mean(d) - slope * xc
+            noise = float(np.dot(residual, residual)) / (n - 2)
+        out.append((slope, noise * inflation / sxx))
+    (sx, vx), (sy, vy) = out
+    if not all(math.isfinite(v) for v in (sx, vx, sy, vy)):
+        return None
+    return sx, sy, vx, vy
 
 
 def _trapezoid(y: np.ndarray, dx: float) -> float:
