@@ -208,8 +208,9 @@ def test_the_passes_are_divided_by_the_learned_gain():
 
 
 def test_gain_one_without_prior_std_is_the_estimator_without_the_gain():
-    est = TireEstimator(EstimatorConfig(load_source='parameter'))
-    assert est.config.tread_gain == 1.0 and est.config.tread_gain_std == 0.0
+    est = TireEstimator(EstimatorConfig(load_source='parameter', tread_gain_std=0.0,
+                                        effective_radius_std=0.0))
+    assert est.config.tread_gain == 1.0
     material = est.config.material()
     rng = np.random.default_rng(7)
     for k in range(20):
@@ -224,7 +225,10 @@ def test_gain_one_without_prior_std_is_the_estimator_without_the_gain():
         assert got.profile.mu == direct.mu or (math.isnan(got.profile.mu)
                                                and math.isnan(direct.mu))
     assert est.tread_gain()[0] == 1.0 and math.isnan(est.tread_gain()[1])
-    assert not est.gain_updates
+    assert not est.gain_updates and not est.radius_updates
+    # The defaults learn both (a sensor is calibrated to some per cent, R_e to a few mm).
+    assert EstimatorConfig().tread_gain_std == 0.05
+    assert EstimatorConfig().effective_radius_std == 0.002
 
 
 def test_free_rolling_leaves_the_gain_alone():
@@ -242,3 +246,33 @@ def test_free_rolling_leaves_the_gain_alone():
 def test_the_learned_gain_is_kept_in_the_calibration():
     learned = {'fl': TireCalibration('fl', 1.0, 10, tread_gain=1.043, tread_gain_std=0.012)}
     assert calibrated_parameters(learned)['fl'] == {'tread_gain': 1.043, 'tread_gain_std': 0.012}
+
+
+@pytest.mark.parametrize('truth,seed', [(0.303, 11), (0.2985, 12)])
+def test_a_rolling_radius_is_recovered_near_free_rolling(truth, seed):
+    """The config says R = 0.3 m; the tire rolls on ``truth``: its longitudinal slope says so."""
+    est = TireEstimator(_config(tread_gain=1.05, tread_gain_std=0.0, effective_radius_std=0.01))
+    rng = np.random.default_rng(seed)
+    xi = np.linspace(0.0, LENGTH, 101)
+    for k in range(200):
+        stamp = 0.1 * k
+        speed = rng.uniform(10.0, 30.0)
+        omega_ = speed / truth * (1.0 + rng.uniform(-0.01, 0.01))
+        est.cycle(stamp, omega_, VelocitySample(stamp, speed, 0.0, 0.0))
+        # Theoretical slip on the true radius, plus what the velocity sensor does not see.
+        slip = 1.0 - speed / (omega_ * truth) + rng.normal(0.0, 0.001)
+        lon = 1.05 * slip * xi + rng.normal(0.0, 2e-6, xi.size)
+        est.tread(stamp + 0.001, TreadProfile(LENGTH, 0.0, LENGTH / 100, lon, np.zeros(0),
+                                              4e-12))
+    radius, variance = est.rolling_radius()
+    assert est.radius_updates['accepted'] > 150 and variance < 0.001 ** 2
+    assert abs(radius - truth) <= 2.0 * math.sqrt(variance)
+    # The cycles keep the configured radius (a saved calibration restarts from the learned).
+    assert est.config.effective_radius == 0.3
+
+
+def test_the_learned_radius_is_kept_in_the_calibration():
+    learned = {'fl': TireCalibration('fl', 1.0, 10, effective_radius=0.3071,
+                                     effective_radius_std=2e-4)}
+    assert calibrated_parameters(learned)['fl'] == {'effective_radius': 0.3071,
+                                                    'effective_radius_std': 2e-4}

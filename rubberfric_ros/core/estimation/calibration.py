@@ -115,6 +115,9 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
         if math.isfinite(gain_variance):
             # The sensor's gain, a state of its own (learned from the adhesion slopes).
             values.update(tread_gain=gain, tread_gain_std=_std(gain_variance))
+        radius, radius_variance = estimator.rolling_radius()
+        if math.isfinite(radius_variance):
+            values.update(effective_radius=radius, effective_radius_std=_std(radius_variance))
         elif math.isfinite(bias):
             # The friction passes read (1 + L b) too high: b is the tread's gain error as far
             # as it is one (the pressure shape's share is not told apart from it).
@@ -138,7 +141,8 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
     it the tire's own now: ``load_law_tire_std`` 0), the load transfer as the load filter's
     prior, the fall of the sliding friction with sliding speed (``mu_fall``, ``mu_fall_std``:
     the tread's; the static level is the road's and is not kept), the tread sensor's gain
-    (``tread_gain``, ``tread_gain_std``), and ``vehicle_mass`` under
+    (``tread_gain``, ``tread_gain_std``), the rolling radius (``effective_radius``,
+    ``effective_radius_std``), and ``vehicle_mass`` under
     the node (key ``None``) when it was learned.
     """
     out: dict = {}
@@ -155,6 +159,9 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
             # The gain is the sensor's: it restarts where it was, as sure as it was.
             own['tread_gain'] = float(min(max(cal.tread_gain, 0.5), 2.0))
             own['tread_gain_std'] = float(min(max(cal.tread_gain_std, 1e-4), 0.5))
+        if math.isfinite(cal.effective_radius) and math.isfinite(cal.effective_radius_std):
+            own['effective_radius'] = float(min(max(cal.effective_radius, 0.01), 5.0))
+            own['effective_radius_std'] = float(min(max(cal.effective_radius_std, 1e-5), 0.05))
         if math.isfinite(cal.sliding_fall):
             # The fall is the tread's (the road's level is not: it is not kept).
             own['mu_fall'] = float(min(max(cal.sliding_fall, -2.0), 2.0))

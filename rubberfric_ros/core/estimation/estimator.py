@@ -101,7 +101,11 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
                 'load_transfer_x', 'load_transfer_y', 'load_law_exponent_std',
                 'load_law_tire_std')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
-_GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk')
+_GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
+                'effective_radius_std', 'effective_radius_walk')
+# The rolling radius is learned from passes near free rolling only: up to this slip [-] the
+# adhesion zone covers most of the patch and its slope is the slip.
+_RADIUS_MAX_SLIP = 0.05
 # What a pass's kinematic slip angle is not known better than, beyond its velocity: the
 # carcass's relaxation lag, the sensor's velocity noise and its offset's error [rad], plus a
 # share of the slip (transients, a pressure that lets the leading edge slide) [-].
@@ -211,6 +215,8 @@ class EstimatorConfig:
     tread_gain: float = _DEFAULTS['tread_gain']
     tread_gain_std: float = _DEFAULTS['tread_gain_std']
     tread_gain_walk: float = _DEFAULTS['tread_gain_walk']
+    effective_radius_std: float = _DEFAULTS['effective_radius_std']
+    effective_radius_walk: float = _DEFAULTS['effective_radius_walk']
     lopez_pamies_mu1: float = _DEFAULTS['lopez_pamies.mu1']
     lopez_pamies_mu2: float = _DEFAULTS['lopez_pamies.mu2']
     lopez_pamies_alpha1: float = _DEFAULTS['lopez_pamies.alpha1']
@@ -626,7 +632,10 @@ class TireEstimator:
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _GAIN_INPUTS):
             self._gain = GainFilter(config.tread_gain, config.tread_gain_std,
                                     config.tread_gain_walk)
+            self._radius = GainFilter(config.effective_radius, config.effective_radius_std,
+                                      config.effective_radius_walk)
             self.gain_updates: Counter = Counter()
+            self.radius_updates: Counter = Counter()
         if old is None or config.relaxation_length != old.relaxation_length:
             self._transient = None
 
@@ -643,6 +652,7 @@ class TireEstimator:
         self._friction.reset()
         self._offset.reset()
         self._gain.reset()
+        self._radius.reset()
         self._cycle_inputs.clear()
         self._transient = None
         self._accelerations.clear()
@@ -753,6 +763,12 @@ class TireEstimator:
         self._apply_pending()
         gain, variance = self._gain.at(stamp)
         return gain, variance if self._gain.enabled else math.nan
+
+    def rolling_radius(self, stamp: float = math.inf) -> tuple[float, float]:
+        """Return the learned rolling radius R_e [m] and its variance (NaN: not learned)."""
+        self._apply_pending()
+        radius, variance = self._radius.at(stamp)
+        return radius, variance if self._radius.enabled else math.nan
 
     def velocity_offset(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the estimated wheel-velocity offset (v_long, v_lat) [m/s] at ``stamp`` (I10)."""
@@ -1024,7 +1040,8 @@ class TireEstimator:
                                  c.pressure_exponent, self._noise_correlation(),
                                  2.0 * c.unloaded_radius)
         slopes = None
-        if self._gain.enabled and result.status != TreadStatus.INVALID_INPUT:
+        if (self._gain.enabled or self._radius.enabled) \
+                and result.status != TreadStatus.INVALID_INPUT:
             # The reported slopes, before the gain: what the gain filter measures.
             slopes = adhesion_slopes(profile, result.contact_length, result.breakaway,
                                      result.noise_correlation)
@@ -1146,25 +1163,52 @@ class TireEstimator:
         axis is used: its slip does not depend on the rolling radius, whose error would
         dominate a longitudinal slip near free rolling.
         """
-        if prepared.slopes is None or not prepared.lateral:
+        if prepared.slopes is None:
             return
         inputs = self._cycle_at(stamp)
         if inputs is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
             return
         cycle_stamp, raw, wheel_speed = inputs[:3]
-        b = self._offset.at(cycle_stamp)
-        vc = wheel_speed * self._config.effective_radius
+        radius = self._radius.at(stamp)[0]
+        vc = wheel_speed * radius
         if not abs(vc) > self._config.min_speed:
             return
+        gain, gain_variance = self._gain.at(stamp)
+        self._update_radius(stamp, prepared.slopes, raw[0], wheel_speed, radius, gain,
+                            gain_variance)
+        b = self._offset.at(cycle_stamp)
         slip = -(raw[1] + b[1]) / abs(vc)
-        if not abs(slip) >= _GAIN_MIN_SLIP:
+        if not (prepared.lateral and abs(slip) >= _GAIN_MIN_SLIP):
             return
-        gain = self._gain.at(stamp)[0]
         slope, slope_variance = prepared.slopes[1], prepared.slopes[3]
         variance = slope_variance + gain * gain * (
             _GAIN_SLIP_NOISE ** 2 + (_GAIN_SLIP_SHARE * slip) ** 2)
         verdict = self._gain.update(stamp, slope, slip, variance)
         self.gain_updates[verdict.value] += 1
+
+    def _update_radius(self, stamp: float, slopes: tuple, v_long: float, wheel_speed: float,
+                       radius: float, gain: float, gain_variance: float) -> None:
+        """
+        Update the rolling radius from the longitudinal adhesion slope (effective_radius_std).
+
+        The slope divided by the gain is the theoretical slip ``1 - v_x / (omega R_e)``
+        (Pacejka sec. 3.2): near free rolling it pins R_e, whose error of dR moves the slip by
+        ``v_x dR / (omega R_e^2)``, about dR / R_e. Linearised at the current R_e (an extended
+        Kalman step). The measured velocity is used without the estimated offset of I10: that
+        offset is learned from the same forces and would absorb what the radius explains.
+        """
+        if not self._radius.enabled or gain <= 0.0:
+            return
+        slip = slopes[0] / gain
+        predicted = 1.0 - v_long / (wheel_speed * radius)
+        if not (abs(slip) <= _RADIUS_MAX_SLIP and abs(predicted) <= _RADIUS_MAX_SLIP):
+            return
+        h = v_long / (wheel_speed * radius * radius)
+        gain_share = slip * slip * gain_variance / (gain * gain) if gain_variance > 0.0 else 0.0
+        variance = slopes[2] / (gain * gain) + gain_share + _GAIN_SLIP_NOISE ** 2 \
+            + (_GAIN_SLIP_SHARE * slip) ** 2
+        verdict = self._radius.update(stamp, slip - predicted + h * radius, h, variance)
+        self.radius_updates[verdict.value] += 1
 
     def _update_friction(self, stamp: float, result: ProfileResult,
                          pressure_variance: float) -> str:

@@ -212,11 +212,18 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     _f('tread_gain', 1.0, 0.5, 2.0, "the tread sensor's gain G (reported / true deformation) at "
        'start (a saved calibration); every pass is divided by the learned G before it is used '
        '[-]', 'tread_gain'),
-    _f('tread_gain_std', 0.0, 0.0, 0.5, 'prior standard deviation of G: a state learned from '
+    _f('tread_gain_std', 0.05, 0.0, 0.5, 'prior standard deviation of G: a state learned from '
        "the adhesion zone's lateral slope against the kinematic slip angle of its cycle; "
        '0 = G stays tread_gain [-]', 'tread_gain'),
     _f('tread_gain_walk', 0.002, 0.0, 1.0, 'random-walk rate of G: its standard deviation grows '
        'by this times sqrt(time) [1/sqrt(s)]', 'tread_gain'),
+    _f('effective_radius_std', 0.002, 0.0, 0.05, 'prior standard deviation of the rolling radius '
+       "R_e: a state learned from the adhesion zone's longitudinal slope (divided by the gain) "
+       'against the kinematic slip ratio, published in the learned calibration; the cycles '
+       'keep effective_radius until a saved calibration restarts from it; 0 = not learned [m]',
+       'tread_gain'),
+    _f('effective_radius_walk', 1.0e-4, 0.0, 0.01, 'random-walk rate of the learned R_e '
+       '[m/sqrt(s)]', 'tread_gain'),
     _f('force_model_error', 0.015, 1.0e-4, 1.0, "standard deviation of the brush model's force "
        "against a tread pass's measured force, relative to Fz; also the floor of force_x_std "
        'and force_y_std [-]', 'velocity_bias'),
