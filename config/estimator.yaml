@@ -146,6 +146,18 @@
     velocity_bias_std: 0.05
     # random-walk rate of that offset: its standard deviation grows by this times sqrt(time) [m/s/sqrt(s)]; range [0, 10]
     velocity_bias_walk: 0.005
+    # --- tread_gain
+    # the tread sensor's gain G (reported / true deformation) at start (a saved calibration); every pass is divided by the learned G before it is used [-]; range [0.5, 2]
+    tread_gain: 1.0
+    # prior standard deviation of G: a state learned from the adhesion zone's lateral slope against the kinematic slip angle of its cycle; 0 = G stays tread_gain [-]; range [0, 0.5]
+    tread_gain_std: 0.05
+    # random-walk rate of G: its standard deviation grows by this times sqrt(time) [1/sqrt(s)]; range [0, 1]
+    tread_gain_walk: 0.002
+    # prior standard deviation of the rolling radius R_e: a state learned from the adhesion zone's longitudinal slope (divided by the gain) against the kinematic slip ratio, published in the learned calibration; the cycles keep effective_radius until a saved calibration restarts from it; 0 = not learned [m]; range [0, 0.05]
+    effective_radius_std: 0.002
+    # random-walk rate of the learned R_e [m/sqrt(s)]; range [0, 0.01]
+    effective_radius_walk: 0.0001
+    # --- velocity_bias
     # standard deviation of the brush model's force against a tread pass's measured force, relative to Fz; also the floor of force_x_std and force_y_std [-]; range [0.0001, 1]
     force_model_error: 0.015
     # --- rubber
