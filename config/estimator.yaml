@@ -149,8 +149,8 @@
     # --- tread_gain
     # the tread sensor's gain G (reported / true deformation) at start (a saved calibration); every pass is divided by the learned G before it is used [-]; range [0.5, 2]
     tread_gain: 1.0
-    # prior standard deviation of G: a state learned from the adhesion zone's lateral slope against the kinematic slip angle of its cycle; 0 = G stays tread_gain [-]; range [0, 0.5]
-    tread_gain_std: 0.05
+    # prior standard deviation of G: a state learned from the adhesion zone's lateral slope against the kinematic slip angle of its cycle (0.05 for a sensor calibrated to some per cent); 0 (default) = G stays tread_gain [-]; range [0, 0.5]
+    tread_gain_std: 0.0
     # random-walk rate of G: its standard deviation grows by this times sqrt(time) [1/sqrt(s)]; range [0, 1]
     tread_gain_walk: 0.002
     # prior standard deviation of the rolling radius R_e: a state learned from the adhesion zone's longitudinal slope (divided by the gain) against the kinematic slip ratio, published in the learned calibration; the cycles keep effective_radius until a saved calibration restarts from it; 0 = not learned [m]; range [0, 0.05]

@@ -70,12 +70,12 @@ REACHED = {
     # bag: (force %, Fz % with fallback, level within 0.05)
     'braking': (4.92, 2.81, 0.000),
     'acceleration': (2.47, 1.38, 0.040),
-    'cornering': (6.56, 4.62, 0.000),
-    'braking_in_turn': (2.28, 1.71, 0.000),
+    'cornering': (6.11, 4.62, 0.000),
+    'braking_in_turn': (2.30, 1.71, 0.000),
     'low_mu_patch': (2.43, 2.27, 0.000),
     'mu_step': (2.66, 5.35, 0.000),
-    'split_mu': (2.29, 1.76, 0.000),
-    'slalom': (3.18, 3.99, 0.000),
+    'split_mu': (2.37, 1.76, 0.000),
+    'slalom': (3.17, 3.99, 0.000),
 }
 MARGIN = 1.01
 # The share of low-friction sliding cycles with the level within 0.05, from 0.6 s after the

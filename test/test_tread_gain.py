@@ -13,9 +13,9 @@
 # limitations under the License.
 
 """
-The tread sensor's learned gain (issue 18 item 2): its filter, the adhesion slope it measures,
-and the estimator that divides every pass by it.
+The tread sensor's learned gain and the rolling radius (issue 18 item 2).
 
+Its filter, the adhesion slope it measures, and the estimator that divides every pass by it.
 The filter is checked against a scalar Kalman update derived by hand; the slope fit against
 exact lines; the estimator against passes of a brush generator written here (a bristle sticks
 from the leading edge at the true slip until its stress reaches mu p, then slides), reported
@@ -171,7 +171,7 @@ def _drive(est, gains, rng, slip_noise=0.001, speed=20.0, mu=0.9):
 
 
 def _config(**values):
-    base = dict(load_source='parameter', velocity_bias_std=0.0, tread_gain_std=0.1)
+    base = {'load_source': 'parameter', 'velocity_bias_std': 0.0, 'tread_gain_std': 0.1}
     base.update(values)
     return EstimatorConfig(**base)
 
@@ -226,8 +226,9 @@ def test_gain_one_without_prior_std_is_the_estimator_without_the_gain():
                                                and math.isnan(direct.mu))
     assert est.tread_gain()[0] == 1.0 and math.isnan(est.tread_gain()[1])
     assert not est.gain_updates and not est.radius_updates
-    # The defaults learn both (a sensor is calibrated to some per cent, R_e to a few mm).
-    assert EstimatorConfig().tread_gain_std == 0.05
+    # By default the gain is not learned (docs/accuracy.md: it uncovers the level's
+    # pressure-shape bias), the radius is (published only: the cycles do not change).
+    assert EstimatorConfig().tread_gain_std == 0.0
     assert EstimatorConfig().effective_radius_std == 0.002
 
 

@@ -55,8 +55,8 @@ import numpy as np
 from rubberfric_ros.core.estimation.covariance import wrench_covariance, WrenchCovariance
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
 from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
-                                                    load_contact_length, load_slope, LoadFilter,
-                                                    GainFilter, OffsetFilter, Verdict)
+                                                    GainFilter, load_contact_length, load_slope,
+                                                    LoadFilter, OffsetFilter, Verdict)
 from rubberfric_ros.core.estimation.kinematics import (slip_state_floats,
                                                        wheel_frame_velocity_floats)
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
@@ -1158,8 +1158,8 @@ class TireEstimator:
 
         A sticking bristle's deformation grows with the distance from the leading edge at the
         theoretical slip (Pacejka sec. 3.2): laterally ``-v_y / V_c`` with ``V_c = omega R_e``
-        the circumferential speed, known from the wheel speed and the velocity (plus its
-        estimated offset) of the pass's cycle. The reported slope is G times that. The lateral
+        the circumferential speed, known from the wheel speed and the measured velocity of the
+        pass's cycle. The reported slope is G times that. The lateral
         axis is used: its slip does not depend on the rolling radius, whose error would
         dominate a longitudinal slip near free rolling.
         """
@@ -1168,7 +1168,7 @@ class TireEstimator:
         inputs = self._cycle_at(stamp)
         if inputs is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
             return
-        cycle_stamp, raw, wheel_speed = inputs[:3]
+        raw, wheel_speed = inputs[1:3]
         radius = self._radius.at(stamp)[0]
         vc = wheel_speed * radius
         if not abs(vc) > self._config.min_speed:
@@ -1176,8 +1176,10 @@ class TireEstimator:
         gain, gain_variance = self._gain.at(stamp)
         self._update_radius(stamp, prepared.slopes, raw[0], wheel_speed, radius, gain,
                             gain_variance)
-        b = self._offset.at(cycle_stamp)
-        slip = -(raw[1] + b[1]) / abs(vc)
+        # The measured velocity, without the offset of I10: that offset is fitted to the
+        # passes' forces, which carry the gain and the level's bias (a sustained turn's passes
+        # slide), and would feed them back into the gain.
+        slip = -raw[1] / abs(vc)
         if not (prepared.lateral and abs(slip) >= _GAIN_MIN_SLIP):
             return
         slope, slope_variance = prepared.slopes[1], prepared.slopes[3]

@@ -212,9 +212,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     _f('tread_gain', 1.0, 0.5, 2.0, "the tread sensor's gain G (reported / true deformation) at "
        'start (a saved calibration); every pass is divided by the learned G before it is used '
        '[-]', 'tread_gain'),
-    _f('tread_gain_std', 0.05, 0.0, 0.5, 'prior standard deviation of G: a state learned from '
-       "the adhesion zone's lateral slope against the kinematic slip angle of its cycle; "
-       '0 = G stays tread_gain [-]', 'tread_gain'),
+    _f('tread_gain_std', 0.0, 0.0, 0.5, 'prior standard deviation of G: a state learned from '
+       "the adhesion zone's lateral slope against the kinematic slip angle of its cycle "
+       '(0.05 for a sensor calibrated to some per cent); 0 (default) = G stays tread_gain [-]',
+       'tread_gain'),
     _f('tread_gain_walk', 0.002, 0.0, 1.0, 'random-walk rate of G: its standard deviation grows '
        'by this times sqrt(time) [1/sqrt(s)]', 'tread_gain'),
     _f('effective_radius_std', 0.002, 0.0, 0.05, 'prior standard deviation of the rolling radius '
