@@ -87,6 +87,22 @@ def test_an_outlier_is_rejected_and_a_run_of_agreeing_ones_restarts_the_gain():
     assert g.value == pytest.approx(1.0, rel=1e-6)
 
 
+def test_the_gain_stays_within_its_bounds():
+    # A lateral axis mounted the other way round: every slope has the opposite sign.
+    f = GainFilter(1.0, 0.1, 0.0, bounds=(0.5, 2.0))
+    for k in range(50):
+        # Each is gated; their run agrees on G = -1, outside the bounds: no restart there.
+        assert f.update(0.1 * k, -0.01, 0.01, 1e-8) == Verdict.REJECTED
+    assert f.value == 1.0
+    # An accepted update that would pass a bound stops at it: P = 0.25, S = 1.25e-4, K = 20,
+    # 1.9 + 20 (0.03 - 0.019) = 2.12 -> 2.
+    g = GainFilter(1.9, 0.5, 0.0, bounds=(0.5, 2.0))
+    assert g.update(1.0, 0.03, 0.01, 1e-4) == Verdict.ACCEPTED
+    assert g.value == 2.0
+    with pytest.raises(ValueError):
+        GainFilter(3.0, 0.1, 0.0, bounds=(0.5, 2.0))
+
+
 def test_a_filter_without_prior_variance_learns_nothing():
     f = GainFilter(1.03, 0.0, 0.01)
     assert not f.enabled

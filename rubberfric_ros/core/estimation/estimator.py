@@ -106,6 +106,11 @@ _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_ra
 # The rolling radius is learned from passes near free rolling only: up to this slip [-] the
 # adhesion zone covers most of the patch and its slope is the slip.
 _RADIUS_MAX_SLIP = 0.05
+# The learned gain stays within the tread_gain parameter's range [-], the learned radius within
+# this share of effective_radius [-] (a tire's rolling radius moves by some per cent with load
+# and wear; more is a wrong input, such as a wheel speed of another wheel).
+_GAIN_BOUNDS = (0.5, 2.0)
+_RADIUS_RANGE = 0.1
 # What a pass's kinematic slip angle is not known better than, beyond its velocity: the
 # carcass's relaxation lag, the sensor's velocity noise and its offset's error [rad], plus a
 # share of the slip (transients, a pressure that lets the leading edge slide) [-].
@@ -631,9 +636,12 @@ class TireEstimator:
             self._cycle_inputs = deque(maxlen=_ACCELERATION_HISTORY)
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _GAIN_INPUTS):
             self._gain = GainFilter(config.tread_gain, config.tread_gain_std,
-                                    config.tread_gain_walk)
-            self._radius = GainFilter(config.effective_radius, config.effective_radius_std,
-                                      config.effective_radius_walk)
+                                    config.tread_gain_walk, bounds=_GAIN_BOUNDS)
+            radius = config.effective_radius
+            self._radius = GainFilter(radius, config.effective_radius_std,
+                                      config.effective_radius_walk,
+                                      bounds=(radius * (1.0 - _RADIUS_RANGE),
+                                              radius * (1.0 + _RADIUS_RANGE)))
             self.gain_updates: Counter = Counter()
             self.radius_updates: Counter = Counter()
         if old is None or config.relaxation_length != old.relaxation_length:

@@ -1070,10 +1070,13 @@ class GainFilter:
     change (its variance grows by walk^2 per second, never beyond the prior's); an innovation
     beyond ``gate`` standard deviations is rejected, and ``reinit_count`` consecutive rejected
     measurements that agree with each other restart x at their mean with the prior variance.
+    x is kept within ``bounds`` (a sensor whose lateral axis is mounted the other way round
+    would otherwise drive a gain through 0 to -1, flipping every pass): an update beyond them
+    stops at the bound, a restart beyond them is refused.
     """
 
     def __init__(self, prior: float, prior_std: float, walk: float, gate: float = 3.0,
-                 reinit_count: int = 5) -> None:
+                 reinit_count: int = 5, bounds: tuple = (-math.inf, math.inf)) -> None:
         """Create the filter at the prior; raise ValueError on a non-finite or negative input."""
         for name, value in (('prior', prior), ('prior_std', prior_std), ('walk', walk),
                             ('gate', gate)):
@@ -1086,6 +1089,9 @@ class GainFilter:
         self.walk_variance = float(walk) ** 2
         self.gate = float(gate)
         self.reinit_count = int(reinit_count)
+        self.bounds = (float(bounds[0]), float(bounds[1]))
+        if not self.bounds[0] <= self.prior <= self.bounds[1]:
+            raise ValueError(f'prior {prior!r} is outside the bounds {bounds!r}')
         self.reset()
 
     def reset(self) -> None:
@@ -1151,7 +1157,8 @@ class GainFilter:
             spread = sum((x - mean) ** 2 / max(v, 1e-300) for x, v in self._pending)
             count = len(self._pending)
             self._pending = []
-            if spread > self.gate * self.gate * count:
+            if spread > self.gate * self.gate * count \
+                    or not self.bounds[0] <= mean <= self.bounds[1]:
                 self._history.append((self.stamp, self.value, self.variance))
                 return Verdict.REJECTED
             self.value, self.variance = mean, self.prior_variance
@@ -1160,7 +1167,7 @@ class GainFilter:
             return Verdict.REINITIALISED
         self._pending = []
         k = h * p / s
-        self.value += k * innovation
+        self.value = min(max(self.value + k * innovation, self.bounds[0]), self.bounds[1])
         self.variance = (1.0 - k * h) * p
         self.updates += 1
         self._history.append((self.stamp, self.value, self.variance))
