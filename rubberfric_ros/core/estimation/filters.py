@@ -95,6 +95,22 @@ class _StampedHistory:
         return self._history[0]
 
 
+def _check_level_arguments(reinit_count: int, /, **non_negative: float) -> None:
+    """
+    Refuse what no level filter can run with: ValueError naming the argument.
+
+    ``non_negative``: name -> value, each finite and >= 0, ``prior_variance`` among them (> 0).
+    """
+    for name, value in non_negative.items():
+        if not (math.isfinite(value) and value >= 0.0):
+            raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
+    prior_variance = non_negative['prior_variance']
+    if not prior_variance > 0.0:
+        raise ValueError(f'prior_variance must be > 0, got {prior_variance!r}')
+    if not (isinstance(reinit_count, int) and reinit_count >= 1):
+        raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
+
+
 class LevelFilter(_StampedHistory):
     """
     Scalar Kalman filter of a random-walk level with an innovation gate (tag I4).
@@ -110,15 +126,9 @@ class LevelFilter(_StampedHistory):
     def __init__(self, prior: float, prior_variance: float, process_noise: float,
                  model_variance: float, gate: float, reinit_count: int) -> None:
         """Create the filter at its prior."""
-        for name, value in (('prior_variance', prior_variance),
-                            ('process_noise', process_noise),
-                            ('model_variance', model_variance), ('gate', gate)):
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
-        if not prior_variance > 0.0:
-            raise ValueError(f'prior_variance must be > 0, got {prior_variance!r}')
-        if not (isinstance(reinit_count, int) and reinit_count >= 1):
-            raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
+        _check_level_arguments(reinit_count, prior_variance=prior_variance,
+                               process_noise=process_noise, model_variance=model_variance,
+                               gate=gate)
         self.prior = float(prior)
         self.prior_variance = float(prior_variance)
         self.process_noise = float(process_noise)
@@ -612,15 +622,9 @@ class BiasedLevelFilter(_StampedHistory):
                  bias_std: float, bias_walk: float, gate: float, reinit_count: int,
                  learn_bias: bool = True) -> None:
         """Create the filter at its prior (beta = 0); ``learn_bias`` False: a consider state."""
-        for name, value in (('prior_variance', prior_variance),
-                            ('process_noise', process_noise), ('bias_std', bias_std),
-                            ('bias_walk', bias_walk), ('gate', gate)):
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
-        if not prior_variance > 0.0:
-            raise ValueError(f'prior_variance must be > 0, got {prior_variance!r}')
-        if not (isinstance(reinit_count, int) and reinit_count >= 1):
-            raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
+        _check_level_arguments(reinit_count, prior_variance=prior_variance,
+                               process_noise=process_noise, bias_std=bias_std,
+                               bias_walk=bias_walk, gate=gate)
         self.prior = float(prior)
         self.prior_variance = float(prior_variance)
         self.process_noise = float(process_noise)
@@ -838,18 +842,12 @@ class FallingLevelFilter(_StampedHistory):
                  prior_fall: float = 0.0, fall_std: float = 0.0,
                  fall_walk: float = 0.0, form_error: float = 0.0) -> None:
         """Create the filter at its prior."""
-        for name, value in (('prior_variance', prior_variance),
-                            ('process_noise', process_noise), ('bias_std', bias_std),
-                            ('bias_walk', bias_walk), ('gate', gate), ('fall_std', fall_std),
-                            ('fall_walk', fall_walk), ('form_error', form_error)):
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
-        if not prior_variance > 0.0:
-            raise ValueError(f'prior_variance must be > 0, got {prior_variance!r}')
+        _check_level_arguments(reinit_count, prior_variance=prior_variance,
+                               process_noise=process_noise, bias_std=bias_std,
+                               bias_walk=bias_walk, gate=gate, fall_std=fall_std,
+                               fall_walk=fall_walk, form_error=form_error)
         if not math.isfinite(prior_fall):
             raise ValueError(f'prior_fall must be finite, got {prior_fall!r}')
-        if not (isinstance(reinit_count, int) and reinit_count >= 1):
-            raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
         self.prior = float(prior)
         self.prior_variance = float(prior_variance)
         self.process_noise = float(process_noise)
