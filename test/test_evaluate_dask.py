@@ -113,6 +113,24 @@ def test_the_local_cluster_listens_on_127_0_0_1_only(bags, tmp_path):
     assert peers and {a.ip for a in peers} == {'127.0.0.1'}, peers
 
 
+def test_a_cluster_without_workers_fails_its_bags(bags, tmp_path, monkeypatch):
+    """
+    A local cluster whose workers are all gone fails each bag with the reason, not a hang.
+
+    Workers that die or never start (seen: a broken install they could not import) left the
+    tasks waiting forever; after the grace period each bag fails.
+    """
+    original = batch.local_cluster
+    monkeypatch.setattr(batch, 'local_cluster', lambda workers: original(0))
+    monkeypatch.setattr(batch, 'NO_WORKER_GRACE', 1.0)
+    outcomes = list(batch.run_dask(batch.plan(bags[:2]), Path(tmp_path), workers=2))
+    assert len(outcomes) == 2
+    for outcome in outcomes:
+        assert 'no Dask worker alive for 1 s' in outcome.error, outcome.error
+        assert outcome.error.startswith(outcome.job.bag)
+    assert not any(Path(tmp_path).iterdir())
+
+
 def test_an_unreachable_scheduler_is_one_line_and_exit_2(tmp_path):
     # Port 9 (discard) has no listener here: the client gives up after its 10 s timeout.
     result = _cli(str(BAGS / 'braking'), '--out', str(tmp_path), '--engine', 'dask',

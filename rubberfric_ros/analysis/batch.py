@@ -212,6 +212,48 @@ def local_cluster(workers: int):
                         scheduler_kwargs={'dashboard_address': '127.0.0.1:0'})
 
 
+# How long the own local cluster may have no worker at all [s] before its tasks are failed.
+NO_WORKER_GRACE = 60.0
+
+
+class _Dead:
+    """A task that cannot run: every worker of the own cluster is gone."""
+
+    def __init__(self, future, reason: str) -> None:
+        self.future = future
+        self.reason = reason
+
+
+def _while_workers_live(done, futures: dict, client) -> Iterator:
+    """
+    Yield the futures of ``done`` as they finish; a :class:`_Dead` for each left when none can.
+
+    A worker process that cannot start (it fails to import the package, say) leaves the
+    scheduler without workers and its tasks waiting forever: after ``NO_WORKER_GRACE`` s
+    without any worker, the rest are reported as failed instead.
+    """
+    import time
+    left = set(futures)
+    alone_since = None
+    while left:
+        batch = done.next_batch(block=False) if done.count() else []
+        for future in batch:
+            left.discard(future)
+            yield future
+        if batch or not left:
+            continue
+        if client.scheduler_info().get('workers'):
+            alone_since = None
+        elif alone_since is None:
+            alone_since = time.monotonic()
+        elif time.monotonic() - alone_since > NO_WORKER_GRACE:
+            for future in list(left):
+                yield _Dead(future, f'no Dask worker alive for {NO_WORKER_GRACE:g} s (the '
+                                    f'workers of the local cluster died or never started)')
+            return
+        time.sleep(0.1)
+
+
 def run_dask(jobs: list[Job], out: Path, scheduler: Optional[str] = None, workers: int = 2,
              client=None) -> Iterator[Outcome]:
     """
@@ -246,8 +288,14 @@ def run_dask(jobs: list[Job], out: Path, scheduler: Optional[str] = None, worker
         for job in runnable:
             future = client.submit(_task, job.bag, job.setup, job.name, pure=False)
             futures[future] = job
-        for future in as_completed(futures):
-            job = futures[future]
+        done = as_completed(futures)
+        if cluster is not None:
+            done = _while_workers_live(done, futures, client)
+        for future in done:
+            job = futures[getattr(future, 'future', future)]
+            if isinstance(future, _Dead):
+                yield _failed(job, f'{job.bag}: {future.reason}')
+                continue
             try:
                 result = future.result()
             except Exception as error:  # noqa: B902 -- a worker died or the task raised
