@@ -417,7 +417,7 @@ def test_expected_residual_moments_match_simulation(fit_rho, k):
         ya = (ar1_noise(rng, rho, xs.size, 1.0), ar1_noise(rng, rho, xs.size, 1.0))
         ys = (ar1_noise(rng, rho, xs.size, 1.0), ar1_noise(rng, rho, xs.size, 1.0))
         # Adhesion samples ahead of k, sliding samples from k on: one noise sequence each.
-        ya = tuple(np.where(np.arange(xs.size) < k, a, b) for a, b in zip(ya, ys))
+        ya = np.stack([np.where(np.arange(xs.size) < k, a, b) for a, b in zip(ya, ys)])
         fit = tread._two_regime_fit(xs, ya, ya, pp, fit_rho, 1.0)
         a = fit.a_all if k == xs.size else fit.a[:, k]
         m = np.zeros(2) if k == xs.size else fit.m[:, k]

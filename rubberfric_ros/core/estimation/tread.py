@@ -349,22 +349,24 @@ class CorrelationMoments:
         """
         Return rho [-] solving lag1 / energy = E[lag1] / E[energy] (method of moments), clipped.
 
-        The expected ratio rises with rho; it is solved by bisection on [RHO_MIN, RHO_MAX]. No
-        residual energy (a noiseless profile) gives 0.
+        The expected ratio rises with rho; it is solved by bisection on [RHO_MIN, RHO_MAX],
+        the polynomial evaluated by Horner's rule on floats (a few dozen coefficients: a numpy
+        call per evaluation cost more than the arithmetic). No residual energy (a noiseless
+        profile) gives 0.
         """
         if not self.energy > 0.0 or not np.all(np.isfinite(self.lag1_poly)):
             return 0.0
         observed = self.lag1 / self.energy
-        lo, hi = RHO_MIN, RHO_MAX
         size = max(self.lag1_poly.size, self.energy_poly.size)
-        lag1_poly = _padded(self.lag1_poly, size)
-        energy_poly = _padded(self.energy_poly, size)
-
-        exponents = np.arange(size)
+        coefficients = (_padded(self.lag1_poly, size)
+                        - observed * _padded(self.energy_poly, size))[::-1].tolist()
 
         def excess(rho):
-            powers = rho ** exponents
-            return float(lag1_poly @ powers) - observed * float(energy_poly @ powers)
+            value = 0.0
+            for c in coefficients:
+                value = value * rho + c
+            return value
+        lo, hi = RHO_MIN, RHO_MAX
         if excess(lo) >= 0.0:
             return lo
         if excess(hi) <= 0.0:
@@ -388,22 +390,29 @@ def estimate_noise_correlation(moments: Optional[CorrelationMoments]) -> float:
 
 
 def _whiten(values: np.ndarray, rho: float, s: float) -> np.ndarray:
-    """Return the Prais-Winsten transform: v_0, s (v_i - rho v_(i-1)), s = 1/sqrt(1 - rho^2)."""
+    """
+    Return the Prais-Winsten transform: v_0, s (v_i - rho v_(i-1)), s = 1/sqrt(1 - rho^2).
+
+    Along the last axis: the rows of a 2-D ``values`` are whitened together.
+    """
     out = np.empty_like(values)
-    out[:1] = values[:1]
-    out[1:] = s * (values[1:] - rho * values[:-1])
+    out[..., :1] = values[..., :1]
+    out[..., 1:] = s * (values[..., 1:] - rho * values[..., :-1])
     return out
 
 
 def _prefix(values: np.ndarray) -> np.ndarray:
-    """Return sums over i < k for k = 0 .. n."""
-    return np.concatenate(([0.0], np.cumsum(values)))
+    """Return sums over i < k for k = 0 .. n (along the last axis)."""
+    out = np.zeros(values.shape[:-1] + (values.shape[-1] + 1,))
+    np.cumsum(values, axis=-1, out=out[..., 1:])
+    return out
 
 
 def _after(values: np.ndarray) -> np.ndarray:
-    """Return sums over i > k for k = 0 .. n - 1."""
-    total = np.cumsum(values[::-1])[::-1]
-    return np.concatenate((total[1:], [0.0]))
+    """Return sums over i > k for k = 0 .. n - 1 (along the last axis)."""
+    out = np.zeros(values.shape)
+    out[..., :-1] = np.cumsum(values[..., :0:-1], axis=-1)[..., ::-1]
+    return out
 
 
 @dataclass(frozen=True)
@@ -423,51 +432,60 @@ def _two_regime_fit(xs, ya, ys, pp, rho, sigma_g2) -> _Fit:
     Least squares of both regimes for every breakpoint, on AR(1)-whitened residuals (I7).
 
     Residuals in strain units: ``ya_c - a_c xi`` ahead of the breakpoint k, ``ys_c - m_c pp``
-    from k on (``ys = tau / tangent``, ``pp = p / tangent``). Whitening makes the rows white:
-    rows before k involve adhesion only, rows after k sliding only, and row k mixes the
-    sliding sample k with the adhesion sample k - 1, so each k is a 2 x 2 normal system
-    (the same for both components) built from prefix and suffix sums.
+    from k on (``ys = tau / tangent``, ``pp = p / tangent``; ``ya``, ``ys`` of shape (2, n),
+    one row per component). Whitening makes the rows white: rows before k involve adhesion
+    only, rows after k sliding only, and row k mixes the sliding sample k with the adhesion
+    sample k - 1, so each k is a 2 x 2 normal system (the same for both components) built
+    from prefix and suffix sums. Both components go through each step at once: a profile
+    is some 32 samples, where numpy's cost is its calls, not their size.
     """
     s = 1.0 / math.sqrt(1.0 - rho * rho)
     n = xs.size
     xa = _whiten(xs, rho, s)
     xb = _whiten(pp, rho, s)
-    wa = [_whiten(v, rho, s) for v in ya]
-    wb = [_whiten(v, rho, s) for v in ys]
-    saxx = _prefix(xa * xa)
-    sbxx = _after(xb * xb)
-    sayy = _prefix(wa[0] ** 2 + wa[1] ** 2)
-    sbyy = _after(wb[0] ** 2 + wb[1] ** 2)
-    saxy = [_prefix(xa * v) for v in wa]
-    sbxy = [_after(xb * v) for v in wb]
+    wa = _whiten(ya, rho, s)
+    wb = _whiten(ys, rho, s)
+    ahead = _prefix(np.stack((xa * xa, wa[0] ** 2 + wa[1] ** 2, xa * wa[0], xa * wa[1])))
+    behind = _after(np.stack((xb * xb, wb[0] ** 2 + wb[1] ** 2, xb * wb[0], xb * wb[1])))
+    saxx, sayy, saxy = ahead[0], ahead[1], ahead[2:]
+    sbxx, sbyy, sbxy = behind[0], behind[1], behind[2:]
     # The mixed row k: its data, its sliding regressor and (minus) its adhesion regressor.
-    cross = [np.concatenate((ys_c[:1], s * (ys_c[1:] - rho * ya_c[:-1])))
-             for ya_c, ys_c in zip(ya, ys)]
+    cross = np.empty_like(ys)
+    cross[:, :1] = ys[:, :1]
+    cross[:, 1:] = s * (ys[:, 1:] - rho * ya[:, :-1])
     d = np.concatenate((pp[:1], s * pp[1:]))
     e = np.concatenate(([0.0], s * rho * xs[:-1]))
     m11 = saxx[:n] + e * e
     m12 = -e * d
     m22 = sbxx + d * d
     det = m11 * m22 - m12 * m12
-    a = np.zeros((2, n))
-    m = np.zeros((2, n))
-    fitted = np.zeros(n)
     none_ahead = m11 <= 0.0
     with np.errstate(divide='ignore', invalid='ignore'):
-        for comp in range(2):
-            rhs_a = saxy[comp][:n] - e * cross[comp]
-            rhs_m = sbxy[comp] + d * cross[comp]
-            # k = 0: the whole patch slides and there is no adhesion slope to fit.
-            a[comp] = np.where(none_ahead, 0.0, (m22 * rhs_a - m12 * rhs_m) / det)
-            m[comp] = np.where(none_ahead, rhs_m / m22, (m11 * rhs_m - m12 * rhs_a) / det)
-            fitted += a[comp] * rhs_a + m[comp] * rhs_m
+        rhs_a = saxy[:, :n] - e * cross
+        rhs_m = sbxy + d * cross
+        # k = 0: the whole patch slides and there is no adhesion slope to fit.
+        a = np.where(none_ahead, 0.0, (m22 * rhs_a - m12 * rhs_m) / det)
+        m = np.where(none_ahead, rhs_m / m22, (m11 * rhs_m - m12 * rhs_a) / det)
+        parts = a * rhs_a + m * rhs_m
         var_unit = np.where(none_ahead, 1.0 / m22, m11 / det)
     total = sayy[:n] + sbyy + cross[0] ** 2 + cross[1] ** 2
-    chi = np.maximum(total - fitted, 0.0) / sigma_g2
-    a_all = np.array([saxy[0][n], saxy[1][n]]) / saxx[n] if saxx[n] > 0 else np.zeros(2)
-    chi_adhesion = max(float(sayy[n] - a_all @ np.array([saxy[0][n], saxy[1][n]])), 0.0) \
-        / sigma_g2
+    chi = np.maximum(total - (parts[0] + parts[1]), 0.0) / sigma_g2
+    a_all = saxy[:, n] / saxx[n] if saxx[n] > 0 else np.zeros(2)
+    chi_adhesion = max(float(sayy[n] - a_all @ saxy[:, n]), 0.0) / sigma_g2
     return _Fit(chi, chi_adhesion, m, a, var_unit, a_all)
+
+
+_LAGS: dict = {}
+
+
+def _lags(n: int) -> np.ndarray:
+    """Return |i - j| of an n x n matrix, raveled (the diagonal each entry is on)."""
+    lags = _LAGS.get(n)
+    if lags is None:
+        lags = np.abs(np.subtract.outer(np.arange(n), np.arange(n))).ravel()
+        if n <= 128:
+            _LAGS[n] = lags
+    return lags
 
 
 def _residual_moments(xs, ya, ys, pp, rho, k, a, m, axes) -> CorrelationMoments:
@@ -479,16 +497,13 @@ def _residual_moments(xs, ya, ys, pp, rho, k, a, m, axes) -> CorrelationMoments:
     M' A M along its diagonals gives the polynomial coefficients in rho_true.
     """
     n = xs.size
-    col_a = np.where(np.arange(n) < k, xs, 0.0)
-    col_m = np.where(np.arange(n) >= k, pp, 0.0)
-    design = np.stack([c for c in (col_a, col_m) if np.any(c != 0.0)], axis=1)
+    ahead = np.arange(n) < k
+    columns = [c for c in (np.where(ahead, xs, 0.0), np.where(ahead, 0.0, pp))
+               if np.any(c != 0.0)]
+    design = np.stack(columns, axis=1)
     s = 1.0 / math.sqrt(1.0 - rho * rho)
-    white = np.stack([_whiten(col, rho, s) for col in design.T], axis=1)
-    residuals = []
-    for comp in range(axes):
-        fit = np.where(np.arange(n) < k, a[comp] * xs, m[comp] * pp)
-        residuals.append(np.where(np.arange(n) < k, ya[comp], ys[comp]) - fit)
-    r = np.stack(residuals)
+    fit = np.where(ahead, a[:axes, None] * xs, m[:axes, None] * pp)
+    r = np.where(ahead, ya[:axes], ys[:axes]) - fit
     lag1 = float(np.sum(r[:, :-1] * r[:, 1:]))
     energy = float(np.sum(r * r))
     if n > _EXACT_MOMENTS_MAX:
@@ -496,17 +511,25 @@ def _residual_moments(xs, ya, ys, pp, rho, k, a, m, axes) -> CorrelationMoments:
         # moments of the noise itself: E[lag1] = (n - 1) rho sigma^2, E[energy] = n sigma^2.
         return CorrelationMoments(lag1, energy, np.array([0.0, axes * (n - 1.0)]),
                                   np.array([axes * float(n), 0.0]))
-    # W = L' L with L the whitening matrix: X' W = (L X)' L.
-    whitening = np.eye(n)
-    whitening[np.arange(1, n), np.arange(1, n)] = s
-    whitening[np.arange(1, n), np.arange(n - 1)] = -s * rho
-    gram = white.T @ white
-    maker = np.eye(n) - design @ np.linalg.solve(gram, white.T @ whitening)
-    shift = np.zeros((n, n))
-    shift[np.arange(n - 1), np.arange(1, n)] = 1.0
-    lag_matrix = maker.T @ shift @ maker
+    # W = L' L with L the whitening matrix: X' W = (L X)' L, and L is bidiagonal
+    # (L_00 = 1, L_ii = s, L_i,i-1 = -s rho), so (L X)' L needs no n x n product.
+    white = _whiten(design.T, rho, s)
+    weighted = white.copy()
+    weighted[:, 1:] *= s
+    weighted[:, :-1] -= (s * rho) * white[:, 1:]
+    gram = white @ white.T
+    if gram.shape[0] == 1:
+        solved = weighted / gram[0, 0]
+    else:
+        # The 2 x 2 normal matrix by its adjugate: np.linalg.solve costs 20 us a call here.
+        det = gram[0, 0] * gram[1, 1] - gram[0, 1] * gram[1, 0]
+        solved = np.array([[gram[1, 1], -gram[0, 1]], [-gram[1, 0], gram[0, 0]]]) \
+            @ weighted / det
+    maker = np.eye(n) - design @ solved
+    # M' S M with S the shift (ones above the diagonal) is M[:-1]' M[1:].
+    lag_matrix = maker[:-1].T @ maker[1:]
     energy_matrix = maker.T @ maker
-    lags = np.abs(np.subtract.outer(np.arange(n), np.arange(n))).ravel()
+    lags = _lags(n)
     lag1_poly = axes * np.bincount(lags, weights=lag_matrix.ravel(), minlength=n)
     energy_poly = axes * np.bincount(lags, weights=energy_matrix.ravel(), minlength=n)
     return CorrelationMoments(lag1, energy, lag1_poly, energy_poly)
@@ -540,8 +563,8 @@ def _sliding_fit(material: ShearMaterial, xi: np.ndarray, gx: np.ndarray, gy: np
     # Stress noise from the strain noise through the tangent of the shear law (at small
     # strains, where noise alone lives, tangent = secant = mu0: both fits see the same noise).
     tangent = material.shear_tangent(g[idx])
-    ya = (gx[idx], gy[idx])
-    ys = (tau_x[idx] / tangent, tau_y[idx] / tangent)
+    ya = np.stack((gx[idx], gy[idx]))
+    ys = np.stack((tau_x[idx], tau_y[idx])) / tangent
     pp = pp0 / tangent
     rho = 0.0 if noise_correlation is None else float(noise_correlation)
     # The fits see positions in units of the last one: the slopes of sliding (mu) and the
