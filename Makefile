@@ -19,6 +19,9 @@ export AMENT_PREFIX_PATH := $(VENV_ABS)
 export CMAKE_PREFIX_PATH := $(VENV_ABS)
 export ROS_LOG_DIR ?= $(abspath build/ros_log)
 export MPLBACKEND := Agg
+# One BLAS thread per process: the test workers and the node's small matrices lose to OpenBLAS's
+# threads waiting on each other on a loaded 2-core machine (ten times the CPU; test/conftest.py).
+export OPENBLAS_NUM_THREADS ?= 1
 # Bytecode (and pytest's rewritten test modules) cached under build/, not beside the sources:
 # the tree stays clean, and the test workers and the processes they start (which import the
 # work tree) stop recompiling the package every time.

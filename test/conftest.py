@@ -42,6 +42,11 @@ os.environ['ROS_DOMAIN_ID'] = os.environ['RUBBERFRIC_TEST_DOMAIN']
 os.environ.setdefault('ROS_LOG_DIR', tempfile.mkdtemp(prefix='rubberfric-roslog-'))
 os.environ.setdefault('AMENT_PREFIX_PATH', sys.prefix)
 os.environ.setdefault('MPLBACKEND', 'Agg')
+# One BLAS thread per process (and the processes the tests start inherit it): the suite runs
+# three workers on two cores, and OpenBLAS's threads for a 100 x 100 product of the tread
+# inversion then wait on each other, ten times the CPU of one thread (docs/performance.md).
+# Numpy reads it when first imported, which is after this file.
+os.environ.setdefault('OPENBLAS_NUM_THREADS', '1')
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 
