@@ -194,6 +194,9 @@ class TireSpec:
     def deflection(self, fz) -> np.ndarray:
         """Return the vertical deflection delta [m] at load Fz [N] (progressive spring)."""
         fz = np.asarray(fz, dtype=float)
+        return self._remembered('deflection', fz, self._deflection)
+
+    def _deflection(self, fz: np.ndarray) -> np.ndarray:
         if np.any(fz < 0.0):
             raise ValueError('normal load below 0 N')
         delta = laws.deflection(fz, self.vertical_stiffness, self.stiffness_quadratic)
@@ -203,6 +206,10 @@ class TireSpec:
 
     def contact_length(self, fz) -> np.ndarray:
         """Return the contact length l [m] at load Fz [N] by the tire's ``contact_law``."""
+        fz = np.asarray(fz, dtype=float)
+        return self._remembered('contact_length', fz, self._contact_length)
+
+    def _contact_length(self, fz: np.ndarray) -> np.ndarray:
         if self.contact_law == 'power':
             self.deflection(fz)
             return laws.power_length(fz, self.contact_reference, self.nominal_load,
@@ -212,6 +219,24 @@ class TireSpec:
             return laws.chord_length(delta, self.unloaded_radius)
         return 2.0 * laws.half_length_swift(delta, self.unloaded_radius, self.contact_sqrt,
                                             self.contact_linear)
+
+    def _remembered(self, kind: str, fz: np.ndarray, compute) -> np.ndarray:
+        """
+        Return ``compute(fz)``, kept for the last load of each kind (read-only).
+
+        A step of the world asks for the same loads' deflection and contact length some
+        eight times (the patch, its pressure, its carcass, the rolling radius): their checks
+        and laws were a tenth of a simulation. The value is the same array every time.
+        """
+        key = (fz.shape, fz.tobytes())
+        memo = self.__dict__.setdefault('_memo', {})
+        last = memo.get(kind)
+        if last is not None and last[0] == key:
+            return last[1]
+        value = np.asarray(compute(fz))
+        value.flags.writeable = False
+        memo[kind] = (key, value)
+        return value
 
     def load(self, length) -> np.ndarray:
         """Return the load [N] whose contact length is ``length`` [m] (inverse of the above)."""
@@ -235,7 +260,10 @@ class TireSpec:
         delta = self.deflection(fz)
         if self.radius_law == 'third':
             return self.unloaded_radius - delta / 3.0
-        rho0 = float(self.deflection(self.nominal_load))
+        rho0 = self.__dict__.get('_nominal_deflection')
+        if rho0 is None:
+            rho0 = self.__dict__['_nominal_deflection'] = float(
+                self._deflection(np.asarray(self.nominal_load, dtype=float)))
         return laws.rolling_radius_mf(delta, self.unloaded_radius, rho0, self.radius_b,
                                       self.radius_d, self.radius_f)
 
