@@ -53,34 +53,6 @@ def bags(tmp_path_factory):
     return [str(BAGS / n) for n in NAMES] + [str(corrupt)]
 
 
-def test_dask_writes_the_same_bytes_as_the_local_engine(bags, tmp_path):
-    local = _cli(*bags, '--out', str(tmp_path / 'local'), '--json')
-    dask = _cli(*bags, '--out', str(tmp_path / 'dask'), '--json', '--engine', 'dask',
-                '--workers', '2')
-    for result in (local, dask):
-        assert result.returncode == 1, result.stderr
-        assert 'Traceback' not in result.stderr
-        bad = [line for line in result.stderr.splitlines() if 'corrupt' in line]
-        assert len(bad) == 1, result.stderr
-    assert sorted(local.stderr.splitlines()) == sorted(dask.stderr.splitlines())
-
-    def written(folder):
-        return sorted(str(p.relative_to(folder)) for p in folder.rglob('*') if p.is_file())
-    files = written(tmp_path / 'local')
-    assert files == sorted(f'{d}/{n}.parquet' for n in NAMES
-                           for d in ('cycles', 'tread', 'summary'))
-    assert written(tmp_path / 'dask') == files
-    for name in files:
-        assert (tmp_path / 'local' / name).read_bytes() == \
-            (tmp_path / 'dask' / name).read_bytes(), name
-    a, b = json.loads(local.stdout), json.loads(dask.stdout)
-    assert a['engine'] == 'local' and b['engine'] == 'dask'
-
-    def errors(report):
-        return {r['name']: r['errors'] for r in report['bags']}
-    assert errors(a) == errors(b)
-
-
 def _sockets(process: psutil.Process) -> tuple[list, list]:
     """Return the TCP addresses listened on and connected to by a process and its children."""
     listening, peers = [], []
@@ -96,18 +68,62 @@ def _sockets(process: psutil.Process) -> tuple[list, list]:
     return listening, peers
 
 
-def test_the_local_cluster_listens_on_127_0_0_1_only(bags, tmp_path):
-    jobs = batch.plan(bags[:2])
-    listening, peers = [], []
-    outcomes = []
-    for outcome in batch.run_dask(jobs, Path(tmp_path), workers=2):
-        # The cluster is up while outcomes arrive: scheduler, nannies and workers listen now.
-        seen = _sockets(psutil.Process())
-        listening += seen[0]
-        peers += seen[1]
-        outcomes.append(outcome)
-    assert [o.error for o in outcomes] == ['', '']
-    # The scheduler, two nannies and two workers at least.
+def _evaluate(capfd, *args) -> tuple[int, str, str]:
+    """Run ``rubberfric evaluate`` in this process; return (exit code, stdout, stderr)."""
+    from rubberfric_ros.cli import main
+    capfd.readouterr()
+    code = main(['evaluate', *args])
+    out, err = capfd.readouterr()
+    return code, out, err
+
+
+def test_dask_writes_the_same_bytes_as_the_local_engine_on_127_0_0_1_only(bags, tmp_path, capfd,
+                                                                           monkeypatch):
+    """
+    The command on both engines; the cluster's sockets looked at as each result arrives.
+
+    The cluster is up while its outcomes arrive: the scheduler, the nannies and the workers
+    listen then, so the sockets of this process and its children are read at each one.
+    """
+    seen = []
+    original = batch.run_dask
+
+    def watched(*args, **kwargs):
+        for outcome in original(*args, **kwargs):
+            seen.append(_sockets(psutil.Process()))
+            yield outcome
+    monkeypatch.setattr(batch, 'run_dask', watched)
+    local = _evaluate(capfd, *bags, '--out', str(tmp_path / 'local'), '--json')
+    assert not seen
+    dask = _evaluate(capfd, *bags, '--out', str(tmp_path / 'dask'), '--json', '--engine',
+                     'dask', '--workers', '2')
+    for code, _, err in (local, dask):
+        assert code == 1, err
+        assert 'Traceback' not in err
+        bad = [line for line in err.splitlines() if 'corrupt' in line]
+        assert len(bad) == 1, err
+    assert sorted(local[2].splitlines()) == sorted(dask[2].splitlines())
+
+    def written(folder):
+        return sorted(str(p.relative_to(folder)) for p in folder.rglob('*') if p.is_file())
+    files = written(tmp_path / 'local')
+    assert files == sorted(f'{d}/{n}.parquet' for n in NAMES
+                           for d in ('cycles', 'tread', 'summary'))
+    assert written(tmp_path / 'dask') == files
+    for name in files:
+        assert (tmp_path / 'local' / name).read_bytes() == \
+            (tmp_path / 'dask' / name).read_bytes(), name
+    a, b = json.loads(local[1]), json.loads(dask[1])
+    assert a['engine'] == 'local' and b['engine'] == 'dask'
+
+    def errors(report):
+        return {r['name']: r['errors'] for r in report['bags']}
+    assert errors(a) == errors(b)
+    # Three outcomes (two bags and the corrupt one); the scheduler, two nannies and two
+    # workers at least, listening on 127.0.0.1 and talking to it only.
+    assert len(seen) == 3
+    listening = [a for s in seen for a in s[0]]
+    peers = [a for s in seen for a in s[1]]
     assert len({a.port for a in listening}) >= 5, listening
     assert {a.ip for a in listening} == {'127.0.0.1'}, listening
     assert peers and {a.ip for a in peers} == {'127.0.0.1'}, peers
