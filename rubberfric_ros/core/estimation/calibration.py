@@ -19,7 +19,8 @@ The calibration a vehicle's estimators learned from the drive, and the parameter
 standard deviation; NaN for what is not learned): the vehicle mass and each tire's load-law
 slope (:mod:`.load_law`, with ``vehicle_mass``), the static load and the load transfer of the
 load filter, the static friction level and the fall of the sliding friction with sliding
-speed (I12), the tread sensor's gain (with ``tread_gain_std`` above 0), and the relative bias
+speed (I12), the tread sensor's gain (with ``tread_gain_std`` above 0), the rolling radius and
+the relaxation length (I13, I14, with their ``_std`` above 0), and the relative bias
 of the friction passes. :func:`calibrated_parameters`
 turns it into the parameters a node starts from (the slope, the transfer, the fall and the
 mass as the new priors, their standard deviations as the new prior widths), which
@@ -122,6 +123,10 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
             # The friction passes read (1 + L b) too high: b is the tread's gain error as far
             # as it is one (the pressure shape's share is not told apart from it).
             values.update(tread_gain=1.0 + bias, tread_gain_std=_std(bias_variance))
+        sigma, sigma_variance = estimator.relaxation_length()
+        if math.isfinite(sigma_variance):
+            # The lag of the adhesion slope behind the kinematic slip (I14).
+            values.update(relaxation_length=sigma, relaxation_length_std=_std(sigma_variance))
         level, level_variance, fall, fall_variance = estimator.friction_fall()
         if math.isfinite(level):
             values.update(static_friction=level, static_friction_std=_std(level_variance))
@@ -142,7 +147,8 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
     prior, the fall of the sliding friction with sliding speed (``mu_fall``, ``mu_fall_std``:
     the tread's; the static level is the road's and is not kept), the tread sensor's gain
     (``tread_gain``, ``tread_gain_std``), the rolling radius (``effective_radius``,
-    ``effective_radius_std``), and ``vehicle_mass`` under
+    ``effective_radius_std``), the relaxation length (``relaxation_length``,
+    ``relaxation_length_std``), and ``vehicle_mass`` under
     the node (key ``None``) when it was learned.
     """
     out: dict = {}
@@ -162,6 +168,10 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
         if math.isfinite(cal.effective_radius) and math.isfinite(cal.effective_radius_std):
             own['effective_radius'] = float(min(max(cal.effective_radius, 0.01), 5.0))
             own['effective_radius_std'] = float(min(max(cal.effective_radius_std, 1e-5), 0.05))
+        if math.isfinite(cal.relaxation_length) and math.isfinite(cal.relaxation_length_std):
+            # The carcass's: it restarts where it was, as sure as it was.
+            own['relaxation_length'] = float(min(max(cal.relaxation_length, 0.01), 10.0))
+            own['relaxation_length_std'] = float(min(max(cal.relaxation_length_std, 1e-4), 2.0))
         if math.isfinite(cal.sliding_fall):
             # The fall is the tread's (the road's level is not: it is not kept).
             own['mu_fall'] = float(min(max(cal.sliding_fall, -2.0), 2.0))

@@ -66,7 +66,9 @@ from rubberfric_ros.core.estimation.kinematics import (slip_state, slip_state_fl
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
                                                      law_variance, LawSchedule, LoadMeasurement)
 from rubberfric_ros.core.estimation.params import check_value, PARAMETERS, PARAMETERS_BY_NAME
-from rubberfric_ros.core.estimation.tread import (adhesion_slopes, analyse_profile,
+from rubberfric_ros.core.estimation.relaxation import RelaxationFilter, relaxed_slip
+from rubberfric_ros.core.estimation.tread import (adhesion_centre, adhesion_slopes,
+                                                  analyse_profile,
                                                   CorrelationMoments, ProfileResult,
                                                   scaled_profile, TreadProfile, TreadStatus)
 from rubberfric_ros.core.friction.flash import ThermalProperties
@@ -108,6 +110,30 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
 _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
                 'effective_radius_std', 'effective_radius_walk')
+_RELAXATION_INPUTS = ('relaxation_length', 'relaxation_length_std', 'relaxation_length_walk')
+# The relaxation length's learning (I14): what the lateral slip of a cycle is not known better
+# than beyond what the states of the filter take up [rad] (the velocity sensor's noise, some
+# mm/s at 10-30 m/s, averaged over the lag), plus a share of the slip (a leading edge that
+# slides where the pressure rises slowly, the first-order form of the carcass's lag) [-].
+_RELAX_SLIP_NOISE = 5e-4
+_RELAX_SLIP_SHARE = 0.03
+# The prior standard deviations of the sensor's remaining gain error [-] (a piezo element's
+# sensitivity, calibrated to some per cent, after the learned gain of I13) and of the slip-angle
+# offset [rad] (a lateral velocity or yaw-rate bias), with their random walks [1/sqrt(s)].
+_RELAX_GAIN_STD = 0.05
+_RELAX_GAIN_WALK = 0.002
+_RELAX_OFFSET_STD = 0.002
+_RELAX_OFFSET_WALK = 2e-4
+# A pass updates the relaxation length only when it alone would take this share off its prior
+# variance (the slip changed enough over the lag to tell it); otherwise gain and offset only.
+_RELAX_EXCITATION = 0.1
+# The recurrence of a pass starts this many lags before the pass (its start is forgotten to
+# exp(-8)); the cycles kept for it (about 4 s at 1 kHz).
+_RELAX_WINDOW = 8.0
+_RELAX_HISTORY = 4096
+# The learned relaxation length stays within these [m], and its carcass part (sigma - l/3,
+# the lag of the adhesion zone's slope) above the lower one.
+_RELAX_BOUNDS = (0.01, 10.0)
 # The rolling radius is learned from passes near free rolling only: up to this slip [-] the
 # adhesion zone covers most of the patch and its slope is the slip.
 _RADIUS_MAX_SLIP = 0.05
@@ -226,6 +252,9 @@ class EstimatorConfig:
     tread_gain_walk: float = _DEFAULTS['tread_gain_walk']
     effective_radius_std: float = _DEFAULTS['effective_radius_std']
     effective_radius_walk: float = _DEFAULTS['effective_radius_walk']
+    relaxation_length_std: float = _DEFAULTS['relaxation_length_std']
+    relaxation_length_walk: float = _DEFAULTS['relaxation_length_walk']
+    relaxation_source: str = _DEFAULTS['relaxation_source']
     force_model_error: float = _DEFAULTS['force_model_error']
     lopez_pamies_mu1: float = _DEFAULTS['lopez_pamies.mu1']
     lopez_pamies_mu2: float = _DEFAULTS['lopez_pamies.mu2']
@@ -552,7 +581,9 @@ class PreparedPass:
     ``calibrated_load`` [N] the load of its contact length through the calibrated chord before
     the learned load-law slope (NaN when it measured none), ``slopes`` the adhesion zone's
     reported deformation slopes (s_x, s_y, their variances) before the gain is taken out
-    (None: not measured), ``lateral`` whether the sensor reported a lateral axis.
+    (None: not measured), ``lateral`` whether the sensor reported a lateral axis,
+    ``adhesion_centre`` [m] the mean position of the samples the slopes are fitted to (NaN:
+    not measured; I14).
     """
 
     result: TreadResult
@@ -562,6 +593,7 @@ class PreparedPass:
     calibrated_load: float = math.nan
     slopes: Optional[tuple] = None
     lateral: bool = False
+    adhesion_centre: float = math.nan
 
 
 class TireEstimator:
@@ -667,8 +699,19 @@ class TireEstimator:
                                               radius * (1.0 + _RADIUS_RANGE)))
             self.gain_updates: Counter = Counter()
             self.radius_updates: Counter = Counter()
-        if old is None or config.relaxation_length != old.relaxation_length:
+        if old is None or any(getattr(config, n) != getattr(old, n)
+                              for n in _RELAXATION_INPUTS):
+            # Learned only from a nominal value: the recurrence needs a lag to start from.
+            std = config.relaxation_length_std if config.relaxation_length > 0.0 else 0.0
+            self._relaxation = RelaxationFilter(
+                config.relaxation_length, std, config.relaxation_length_walk, _RELAX_GAIN_STD,
+                _RELAX_OFFSET_STD, _RELAX_GAIN_WALK, _RELAX_OFFSET_WALK, bounds=_RELAX_BOUNDS)
+            self._slip_history = deque(maxlen=_RELAX_HISTORY)
+            self.relaxation_updates: Counter = Counter()
+        if old is None or config.relaxation_length != old.relaxation_length \
+                or config.relaxation_source != old.relaxation_source:
             self._transient = None
+        self._learned_lag = config.relaxation_source == 'learned' and self._relaxation.enabled
 
     def _apply_pending(self) -> None:
         if self._pending is not None:
@@ -684,6 +727,8 @@ class TireEstimator:
         self._offset.reset()
         self._gain.reset()
         self._radius.reset()
+        self._relaxation.reset()
+        self._slip_history.clear()
         self._cycle_inputs.clear()
         self._transient = None
         self._accelerations.clear()
@@ -801,6 +846,12 @@ class TireEstimator:
         radius, variance = self._radius.at(stamp)
         return radius, variance if self._radius.enabled else math.nan
 
+    def relaxation_length(self, stamp: float = math.inf) -> tuple[float, float]:
+        """Return the learned relaxation length [m] and its variance (NaN: not learned, I14)."""
+        self._apply_pending()
+        sigma, variance = self._relaxation.at(stamp)
+        return sigma, variance if self._relaxation.enabled else math.nan
+
     def velocity_offset(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the estimated wheel-velocity offset (v_long, v_lat) [m/s] at ``stamp`` (I10)."""
         return self._offset.at(stamp)
@@ -866,7 +917,8 @@ class TireEstimator:
     def _relaxed(self, stamp: float, speed: float, slip_ratio: float,
                  slip_angle: float) -> tuple[float, float]:
         """Return the relaxed (slip ratio, slip angle) of first-order transient slip (I3)."""
-        sigma = self._config.relaxation_length
+        sigma = self._relaxation.at(stamp)[0] if self._learned_lag \
+            else self._config.relaxation_length
         if sigma <= 0.0:
             return slip_ratio, slip_angle
         self._transient = state = _relaxation_step(self._transient, stamp, speed, slip_ratio,
@@ -921,6 +973,11 @@ class TireEstimator:
             return self._refuse(stamp, Status.INVALID_INPUT,
                                 'speeds too large: the slip kinematics overflow')
         model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle)
+        if self._relaxation.enabled:
+            history = self._slip_history
+            if history and stamp <= history[-1][0]:
+                history.clear()
+            history.append((stamp, centre_speed, raw[1], wheel_speed))
         if c.load_acceleration_window > 0.0 and math.isfinite(velocity.ax) \
                 and math.isfinite(velocity.ay):
             acceleration = (velocity.ax, velocity.ay)
@@ -1088,11 +1145,18 @@ class TireEstimator:
         if sigma > 0.0:
             # The recurrence is sequential; each step is the per-cycle one (a float scan).
             relaxed = []
+            learned = self._relaxation.at if self._learned_lag else None
             for row in zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
                            slip_angle.tolist()):
-                transient = _relaxation_step(transient, *row, sigma)
+                transient = _relaxation_step(transient, *row,
+                                             learned(row[0])[0] if learned else sigma)
                 relaxed.append(transient[1:])
             model_ratio, model_angle = np.array(relaxed).T
+        if self._relaxation.enabled:
+            history = self._slip_history
+            if history and stamps[0] <= history[-1][0]:
+                history.clear()
+            history.extend(zip(stamps, centre_speed.tolist(), v_lat.tolist(), wheel.tolist()))
         if c.load_acceleration_window > 0.0:
             usable = np.isfinite(ax) & np.isfinite(ay)
             accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
@@ -1250,11 +1314,14 @@ class TireEstimator:
                                  c.pressure_exponent, self._noise_correlation(),
                                  2.0 * c.unloaded_radius)
         slopes = None
-        if (self._gain.enabled or self._radius.enabled) \
+        centre = math.nan
+        if (self._gain.enabled or self._radius.enabled or self._relaxation.enabled) \
                 and result.status != TreadStatus.INVALID_INPUT:
             # The reported slopes, before the gain: what the gain filter measures.
             slopes = adhesion_slopes(profile, result.contact_length, result.breakaway,
                                      result.noise_correlation)
+            if self._relaxation.enabled:
+                centre = adhesion_centre(profile, result.contact_length, result.breakaway)
         wrench = None
         if result.status != TreadStatus.INVALID_INPUT:
             wrench = Wrench(float(result.fx), float(result.fy), fz, float(result.mz))
@@ -1267,7 +1334,8 @@ class TireEstimator:
         return PreparedPass(TreadResult(stamp, Status(int(result.status)), wrench, friction,
                                         result.reason, result, '', measured),
                             measured_variance, fz, pressure_variance, calibrated, slopes,
-                            bool(np.any(np.asarray(profile.lateral, dtype=float) != 0.0)))
+                            bool(np.any(np.asarray(profile.lateral, dtype=float) != 0.0)),
+                            centre)
 
     def apply_pass(self, prepared: 'PreparedPass') -> str:
         """
@@ -1304,6 +1372,7 @@ class TireEstimator:
             self._observe('level', stamp, self._friction)
         self._update_offset(stamp, profile)
         self._update_gain(stamp, prepared)
+        self._update_relaxation(stamp, prepared)
         return update
 
     def _observe(self, kind: str, stamp: float, filter_) -> None:
@@ -1397,6 +1466,59 @@ class TireEstimator:
             _GAIN_SLIP_NOISE ** 2 + (_GAIN_SLIP_SHARE * slip) ** 2)
         verdict = self._gain.update(stamp, slope, slip, variance)
         self.gain_updates[verdict.value] += 1
+
+    def _update_relaxation(self, stamp: float, prepared: 'PreparedPass') -> None:
+        """
+        Update the relaxation length from the lag of this pass's lateral slope (I14).
+
+        The slope (divided by the gain of I13) is the slip the bristles' bases saw when the
+        element crossed the middle of the fitted samples, ``(l - x_m) / V_c`` before the
+        stamp: the kinematic slip of the cycles (measured velocity, without the offset of
+        I10, as for the gain) through the recurrence at the carcass's lag ``sigma - l/3``.
+        """
+        if not self._relaxation.enabled or prepared.slopes is None or not prepared.lateral:
+            return
+        inputs = self._cycle_at(stamp)
+        if inputs is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
+            return
+        radius = self._radius.at(stamp)[0]
+        vc = abs(inputs[2] * radius)
+        length = prepared.result.profile.contact_length
+        centre = prepared.adhesion_centre
+        if not (vc > self._config.min_speed and 0.0 < length < math.inf
+                and 0.0 <= centre <= length):
+            return
+        sigma = self._relaxation.at(stamp)[0]
+        # A sliding trailing edge softens the brush: the carcass deflects by the tangent
+        # stiffness, C_t / C = lambda^2 with lambda the adhesion share (Fiala's parabola), so
+        # its lag shrinks by that (the small-slip sigma is what is learned).
+        breakaway = prepared.result.profile.breakaway
+        share = min(max(breakaway / length, 0.0), 1.0) if math.isfinite(breakaway) else 1.0
+        tangent = share * share
+        lag = max((sigma - length / 3.0) * tangent, _RELAX_BOUNDS[0])
+        until = stamp - (length - centre) / vc
+        start = until - _RELAX_WINDOW * lag / vc
+        rows = []
+        for row in reversed(self._slip_history):
+            rows.append(row)
+            if row[0] <= start:
+                break
+        else:
+            return  # the kept cycles do not reach back over the window
+        rows.reverse()
+        slips = [(t, speed, -v_lat / abs(wheel * radius) if wheel != 0.0 else 0.0)
+                 for t, speed, v_lat, wheel in rows]
+        relaxed = relaxed_slip(slips, lag, until, _MAX_TRANSIENT_GAP)
+        gain = self._gain.at(stamp)[0]
+        if relaxed is None or not gain > 0.0:
+            return
+        slip, derivative = relaxed
+        derivative *= tangent
+        variance = prepared.slopes[3] / (gain * gain) + _RELAX_SLIP_NOISE ** 2 \
+            + (_RELAX_SLIP_SHARE * slip) ** 2
+        verdict = self._relaxation.update(stamp, prepared.slopes[1] / gain, slip, derivative,
+                                          variance, _RELAX_EXCITATION)
+        self.relaxation_updates[verdict.value] += 1
 
     def _update_radius(self, stamp: float, slopes: tuple, v_long: float, wheel_speed: float,
                        radius: float, gain: float, gain_variance: float) -> None:

@@ -225,6 +225,16 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'tread_gain'),
     _f('effective_radius_walk', 1.0e-4, 0.0, 0.01, 'random-walk rate of the learned R_e '
        '[m/sqrt(s)]', 'tread_gain'),
+    # Relaxation length, learned from the lag of the adhesion zone's slope behind the slip.
+    _f('relaxation_length_std', 0.0, 0.0, 2.0, 'prior standard deviation of the relaxation '
+       "length: a state learned from the lag of the adhesion zone's lateral slope behind the "
+       'kinematic slip angle (needs relaxation_length > 0; 0.15 for a nominal value), '
+       'published in the learned calibration; 0 (default) = not learned [m]', 'relaxation'),
+    _f('relaxation_length_walk', 0.01, 0.0, 1.0, 'random-walk rate of the learned relaxation '
+       'length [m/sqrt(s)]', 'relaxation'),
+    _s('relaxation_source', 'parameter', 'relaxation length the cycles use: parameter '
+       '(relaxation_length; the learned one is published and kept by a saved calibration) or '
+       'learned (the learned one at each cycle)', 'relaxation', ('parameter', 'learned')),
     _f('force_model_error', 0.015, 1.0e-4, 1.0, "standard deviation of the brush model's force "
        "against a tread pass's measured force, relative to Fz; also the floor of force_x_std "
        'and force_y_std [-]', 'velocity_bias'),

@@ -54,6 +54,7 @@ from scipy import special
 
 __all__ = ['TreadProfile', 'TreadStatus', 'ProfileResult', 'ShearMaterial', 'CorrelationMoments',
            'validate_profile', 'analyse_profile', 'estimate_noise_correlation', 'adhesion_slopes',
+           'adhesion_centre',
            'scaled_profile',
            'MIN_SLIDING_SAMPLES', 'RHO_MIN', 'RHO_MAX']
 
@@ -197,6 +198,29 @@ def scaled_profile(profile: TreadProfile, gain: float) -> TreadProfile:
                         profile.variance / (gain * gain))
 
 
+def _adhesion_samples(profile: TreadProfile, length: float,
+                      breakaway: float) -> tuple[np.ndarray, np.ndarray]:
+    """Return the samples' positions xi [m] and which lie in the adhesion zone."""
+    xi = profile.x_start + profile.x_increment * np.arange(len(profile.longitudinal))
+    end = breakaway if math.isfinite(breakaway) else length
+    return xi, (xi > 0.0) & (xi < min(end, length))
+
+
+def adhesion_centre(profile: TreadProfile, length: float, breakaway: float) -> float:
+    """
+    Return the mean position [m from the leading edge] of the samples :func:`adhesion_slopes`
+    fits (NaN when it fits none).
+
+    A least-squares slope of a deformation whose slope changes steadily along the patch is the
+    slope at the samples' mean position: for a tread element travelling through the patch, the
+    slip at the time it passed there (I14).
+    """
+    xi, keep = _adhesion_samples(profile, length, breakaway)
+    if np.count_nonzero(keep) < 4:
+        return math.nan
+    return float(np.mean(xi[keep]))
+
+
 def adhesion_slopes(profile: TreadProfile, length: float, breakaway: float,
                     noise_correlation: float = 0.0) -> Optional[tuple]:
     """
@@ -216,9 +240,7 @@ def adhesion_slopes(profile: TreadProfile, length: float, breakaway: float,
     lat = np.asarray(profile.lateral, dtype=float)
     if lat.size == 0:
         lat = np.zeros_like(lon)
-    xi = profile.x_start + profile.x_increment * np.arange(lon.size)
-    end = breakaway if math.isfinite(breakaway) else length
-    keep = (xi > 0.0) & (xi < min(end, length))
+    xi, keep = _adhesion_samples(profile, length, breakaway)
     n = int(np.count_nonzero(keep))
     if n < 4:
         return None
