@@ -157,6 +157,13 @@
     effective_radius_std: 0.002
     # random-walk rate of the learned R_e [m/sqrt(s)]; range [0, 0.01]
     effective_radius_walk: 0.0001
+    # --- relaxation
+    # prior standard deviation of the relaxation length: a state learned from the lag of the adhesion zone's lateral slope behind the kinematic slip angle (needs relaxation_length > 0; 0.15 for a nominal value), published in the learned calibration; 0 (default) = not learned [m]; range [0, 2]
+    relaxation_length_std: 0.0
+    # random-walk rate of the learned relaxation length [m/sqrt(s)]; range [0, 1]
+    relaxation_length_walk: 0.01
+    # relaxation length the cycles use: parameter (relaxation_length; the learned one is published and kept by a saved calibration) or learned (the learned one at each cycle); one of: parameter, learned
+    relaxation_source: 'parameter'
     # --- velocity_bias
     # standard deviation of the brush model's force against a tread pass's measured force, relative to Fz; also the floor of force_x_std and force_y_std [-]; range [0.0001, 1]
     force_model_error: 0.015
