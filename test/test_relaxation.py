@@ -29,17 +29,16 @@ import io
 import json
 import math
 
+from conftest import REPO_ROOT
 import numpy as np
 import pytest
-import yaml
 from rubberfric_ros.core.estimation.calibration import (calibrated_parameters,
                                                         learned_calibration, TireCalibration)
 from rubberfric_ros.core.estimation.estimator import (EstimatorConfig, TireEstimator,
                                                       VelocitySample)
 from rubberfric_ros.core.estimation.relaxation import relaxed_slip
 from rubberfric_ros.core.estimation.tread import TreadProfile
-
-from conftest import REPO_ROOT
+import yaml
 
 R = 0.3          # [m], the default effective radius
 LENGTH = 0.12    # [m], the contact length the passes report

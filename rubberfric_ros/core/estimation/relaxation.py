@@ -155,12 +155,13 @@ class RelaxationFilter:
     def update(self, stamp: float, z: float, relaxed: float, derivative: float,
                variance: float, excitation: float) -> Verdict:
         """
-        Take one pass: slope ``z`` [-], relaxed slip ``relaxed`` s' and ``derivative`` ds'/dsigma
-        [1/m] at the current sigma, noise ``variance``; return what was done.
+        Take one pass's slope and its prediction; return what was done.
 
-        sigma is updated only when the pass alone would take at least the share
-        ``excitation`` off its prior variance, ``h^2 P0 / (h^2 P0 + R) >= excitation`` with
-        ``h = g ds'/dsigma``; otherwise g and b only. A non-finite input changes nothing.
+        ``z`` [-] the slope, ``relaxed`` s' [-] and ``derivative`` ds'/dsigma [1/m] at the
+        current sigma, ``variance`` the measurement's noise. sigma is updated only when the
+        pass alone would take at least the share ``excitation`` off its prior variance,
+        ``h^2 P0 / (h^2 P0 + R) >= excitation`` with ``h = g ds'/dsigma``; otherwise g and b
+        only. A non-finite input changes nothing.
         """
         if not (self.enabled and math.isfinite(z) and math.isfinite(relaxed)
                 and math.isfinite(derivative) and math.isfinite(variance) and variance >= 0.0):

@@ -208,12 +208,12 @@ def _adhesion_samples(profile: TreadProfile, length: float,
 
 def adhesion_centre(profile: TreadProfile, length: float, breakaway: float) -> float:
     """
-    Return the mean position [m from the leading edge] of the samples :func:`adhesion_slopes`
-    fits (NaN when it fits none).
+    Return the mean position [m from the leading edge] of the adhesion slopes' samples.
 
-    A least-squares slope of a deformation whose slope changes steadily along the patch is the
-    slope at the samples' mean position: for a tread element travelling through the patch, the
-    slip at the time it passed there (I14).
+    Those :func:`adhesion_slopes` fits; NaN when it fits none. A least-squares slope of a
+    deformation whose slope changes steadily along the patch is the slope at the samples' mean
+    position: for a tread element travelling through the patch, the slip at the time it passed
+    there (I14).
     """
     xi, keep = _adhesion_samples(profile, length, breakaway)
     if np.count_nonzero(keep) < 4:
