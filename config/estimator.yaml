@@ -162,7 +162,7 @@
     relaxation_length_std: 0.0
     # random-walk rate of the learned relaxation length [m/sqrt(s)]; range [0, 1]
     relaxation_length_walk: 0.01
-    # relaxation length the cycles use: parameter (relaxation_length; the learned one is published and kept by a saved calibration) or learned (the learned one at each cycle); one of: parameter, learned
+    # relaxation length the cycles use: parameter (relaxation_length; the learned one is published and kept by a saved calibration) or learned (the learned one at each cycle, when relaxation_length_std is above 0); one of: parameter, learned
     relaxation_source: 'parameter'
     # --- velocity_bias
     # standard deviation of the brush model's force against a tread pass's measured force, relative to Fz; also the floor of force_x_std and force_y_std [-]; range [0.0001, 1]

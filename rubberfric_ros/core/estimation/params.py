@@ -234,7 +234,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'length [m/sqrt(s)]', 'relaxation'),
     _s('relaxation_source', 'parameter', 'relaxation length the cycles use: parameter '
        '(relaxation_length; the learned one is published and kept by a saved calibration) or '
-       'learned (the learned one at each cycle)', 'relaxation', ('parameter', 'learned')),
+       'learned (the learned one at each cycle, when relaxation_length_std is above 0)',
+       'relaxation', ('parameter', 'learned')),
     _f('force_model_error', 0.015, 1.0e-4, 1.0, "standard deviation of the brush model's force "
        "against a tread pass's measured force, relative to Fz; also the floor of force_x_std "
        'and force_y_std [-]', 'velocity_bias'),
