@@ -76,7 +76,7 @@ def test_the_recurrence_is_the_lag_of_a_held_slip_and_its_derivative_is_the_slop
 # --- the estimator on passes written here --------------------------------------------------------
 
 def _drive(est, sigma_of_time, duration, rng, gain=1.03, bias=0.004, slip_noise=3e-4,
-           amplitude=0.02, frequency=1.0, probe=None):
+           amplitude=0.02, frequency=1.0, probe=None, block=False):
     """
     Run cycles and passes through ``est``; the tire's relaxation length ``sigma_of_time(t)``.
 
@@ -84,7 +84,8 @@ def _drive(est, sigma_of_time, duration, rng, gain=1.03, bias=0.004, slip_noise=
     the velocity sensor reads the lateral velocity ``bias`` [m/s] off; each pass is the
     element's deformation in full adhesion, reported through ``gain`` with ``slip_noise`` [rad]
     of slip the sensor does not see and white noise of 2e-6 m per sample. ``probe``, a list,
-    gets (stamp, learned sigma, its variance) after each pass.
+    gets (stamp, learned sigma, its variance) after each pass. ``block``: the cycles between
+    passes through ``cycle_block`` (the offline path), else one ``cycle`` each.
     """
     stamps = np.arange(0.0, duration, CYCLE)
     if frequency > 0.0:
@@ -97,10 +98,16 @@ def _drive(est, sigma_of_time, duration, rng, gain=1.03, bias=0.004, slip_noise=
     bases = np.empty(stamps.size)
     lags = np.empty(stamps.size)
     next_pass = 1.0
+    waiting = []
     for k, (t, s) in enumerate(zip(stamps, slips)):
         lags[k] = sigma_of_time(t) - LENGTH / 3.0
         bases[k] = s if k == 0 else s + (bases[k - 1] - s) * math.exp(-SPEED * CYCLE / lags[k])
-        est.cycle(t, SPEED / R, VelocitySample(t, SPEED, -s * SPEED + bias, 0.0))
+        waiting.append((t, SPEED / R, VelocitySample(t, SPEED, -s * SPEED + bias, 0.0)))
+        if not block or t >= next_pass:
+            if not (block and est.cycle_block(*zip(*waiting))):
+                for cycle in waiting:
+                    est.cycle(*cycle)
+            waiting = []
         if t < next_pass:
             continue
         next_pass += PASS
@@ -157,6 +164,20 @@ def test_without_excitation_the_relaxation_length_does_not_move():
     assert est.relaxation_updates['accepted'] > 40 and est._relaxation.excited == 0
     # The gain and offset states learned from the same passes; sigma not at all.
     assert sigma == 0.5 and variance == pytest.approx(0.2 ** 2, rel=1e-12)
+
+
+@pytest.mark.parametrize('source', ['parameter', 'learned'])
+def test_blocks_of_cycles_learn_what_single_cycles_learn(source):
+    learned = []
+    for block in (False, True):
+        est = TireEstimator(_config(relaxation_source=source))
+        _drive(est, lambda t: 0.45, 4.0, np.random.default_rng(6), block=block)
+        learned.append((est.relaxation_length(), dict(est.relaxation_updates),
+                        est._relaxation.excited))
+    (single, counts, excited), (blocks, block_counts, block_excited) = learned
+    assert counts == block_counts and excited == block_excited > 10
+    assert blocks[0] == pytest.approx(single[0], rel=1e-9)
+    assert blocks[1] == pytest.approx(single[1], rel=1e-9)
 
 
 def test_the_cycles_use_the_learned_relaxation_length_only_when_asked():

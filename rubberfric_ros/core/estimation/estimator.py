@@ -1152,11 +1152,6 @@ class TireEstimator:
                                              learned(row[0])[0] if learned else sigma)
                 relaxed.append(transient[1:])
             model_ratio, model_angle = np.array(relaxed).T
-        if self._relaxation.enabled:
-            history = self._slip_history
-            if history and stamps[0] <= history[-1][0]:
-                history.clear()
-            history.extend(zip(stamps, centre_speed.tolist(), v_lat.tolist(), wheel.tolist()))
         if c.load_acceleration_window > 0.0:
             usable = np.isfinite(ax) & np.isfinite(ay)
             accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
@@ -1228,6 +1223,12 @@ class TireEstimator:
         self._last = out[-1].friction
         if sigma > 0.0:
             self._transient = transient
+        if self._relaxation.enabled:
+            # Kept only once the block stands (a block that returns None changes nothing).
+            history = self._slip_history
+            if history and stamps[0] <= history[-1][0]:
+                history.clear()
+            history.extend(zip(stamps, centre_speed.tolist(), v_lat.tolist(), wheel.tolist()))
         return out
 
     def _cycle_patch(self, fz: float, length: float) -> ContactPatch:
