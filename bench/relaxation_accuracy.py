@@ -44,7 +44,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / 'bench'))
 
-from learn_accuracy import CASES, synth, truth_calibration, with_overrides  # noqa: E402
+from learn_accuracy import CASES, synth, truth_calibration, with_overrides  # noqa: E402, I100
 from rubberfric_ros.analysis.accuracy import accuracy_by_tire  # noqa: E402
 from rubberfric_ros.analysis.offline import evaluate_bag  # noqa: E402
 from rubberfric_ros.analysis.paramfile import vehicle_setup  # noqa: E402
