@@ -30,13 +30,15 @@ import json
 import math
 
 from conftest import REPO_ROOT
+from hypothesis import given, settings
+from hypothesis import strategies as st
 import numpy as np
 import pytest
 from rubberfric_ros.core.estimation.calibration import (calibrated_parameters,
                                                         learned_calibration, TireCalibration)
 from rubberfric_ros.core.estimation.estimator import (EstimatorConfig, TireEstimator,
                                                       VelocitySample)
-from rubberfric_ros.core.estimation.relaxation import relaxed_slip
+from rubberfric_ros.core.estimation.relaxation import RelaxationFilter, relaxed_slip
 from rubberfric_ros.core.estimation.tread import TreadProfile
 import yaml
 
@@ -71,6 +73,36 @@ def test_the_recurrence_is_the_lag_of_a_held_slip_and_its_derivative_is_the_slop
                                  * math.exp(-SPEED * 0.001 / sigma), rel=1e-12)
     assert relaxed_slip(rows, sigma, 0.5, 0.5) is None
     assert relaxed_slip(rows[:10] + rows[400:], sigma, 0.25, 0.01) is None
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.floats(-0.1, 0.1), min_size=3, max_size=40), st.floats(0.05, 2.0),
+       st.floats(2.0, 40.0), st.floats(0.0, 1.0))
+def test_the_derivative_is_the_recurrence_differentiated(slips, sigma, speed, where):
+    rows = [(0.002 * k, speed, s) for k, s in enumerate(slips)]
+    until = where * rows[-1][0]
+    value, derivative = relaxed_slip(rows, sigma, until, 1.0)
+    h = 1e-6 * sigma
+    up = relaxed_slip(rows, sigma + h, until, 1.0)[0]
+    down = relaxed_slip(rows, sigma - h, until, 1.0)[0]
+    assert derivative == pytest.approx((up - down) / (2.0 * h), rel=1e-4, abs=1e-9)
+    # The relaxed slip stays within the slips it relaxed.
+    assert min(slips) - 1e-15 <= value <= max(slips) + 1e-15
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.floats(-0.05, 0.05), st.floats(-0.05, 0.05), st.floats(-1e-3, 1e-3),
+       st.floats(1e-8, 1e-5))
+def test_a_pass_without_excitation_moves_neither_sigma_nor_its_variance(z, relaxed, derivative,
+                                                                        noise):
+    f = RelaxationFilter(0.5, 0.1, 0.0, 0.05, 0.002, 0.0, 0.0)
+    # The pass alone would take less than the share 0.99 off sigma's prior: sigma not updated.
+    h2p0 = derivative * derivative * 0.01
+    if h2p0 >= 0.99 * (h2p0 + noise):
+        return
+    f.update(1.0, z, relaxed, derivative, noise, 0.99)
+    assert f.x[0] == 0.5 and f.p[0][0] == pytest.approx(0.01, rel=1e-12)
+    assert f.excited == 0
 
 
 # --- the estimator on passes written here --------------------------------------------------------
