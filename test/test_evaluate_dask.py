@@ -77,8 +77,8 @@ def _evaluate(capfd, *args) -> tuple[int, str, str]:
     return code, out, err
 
 
-def test_dask_writes_the_same_bytes_as_the_local_engine_on_127_0_0_1_only(bags, tmp_path, capfd,
-                                                                           monkeypatch):
+def test_dask_writes_the_same_bytes_as_the_local_engine_on_127_0_0_1_only(
+        bags, tmp_path, capfd, monkeypatch):
     """
     The command on both engines; the cluster's sockets looked at as each result arrives.
 
