@@ -402,6 +402,7 @@ class BrushPatch:
         self._g_nodes = np.linspace(0.0, g_hi, _TABLE_NODES)
         self._tau_nodes = rubber.stress(self._g_nodes)
         self._log_u = np.log(self.u)
+        self._logs = (self._log_u, np.log1p(-self.u))
         self._rows = (np.arange(self.count) * n)[:, None]
 
     def cell_offsets(self, length) -> np.ndarray:
@@ -417,7 +418,7 @@ class BrushPatch:
             shape = 1.0 - np.abs(2.0 * warped - 1.0) ** t.pressure_exponent
         else:
             a, b = laws.beta_exponents(t.pressure_edge, t.pressure_lead(fz, speed))
-            shape = laws.beta_shape(self.u, a, b)
+            shape = laws.beta_shape(self.u, a, b, self._logs)
         area = t.width * np.asarray(length, dtype=float) / t.cells
         return shape * (np.asarray(fz, dtype=float) / (area * shape.sum(axis=1)))[:, None]
 
@@ -468,18 +469,22 @@ class BrushPatch:
         d = self.deformation
         flat = d.reshape(-1, 2)
         rows = self._rows
-        carried = flat[low + rows] * (1.0 - weight) + flat[high + rows] * weight
+        # np.take rather than fancy indexing: the same gather, a third of the time.
+        carried = np.take(flat, low + rows, axis=0) * (1.0 - weight) \
+            + np.take(flat, high + rows, axis=0) * weight
         # Between the leading edge (no deformation) and the first cell centre.
         ramp = np.minimum(np.maximum(2.0 * position + 1.0, 0.0), 1.0)[..., None] * d[:, :1, :]
         carried = np.where(lead[..., None], ramp, carried)
         carried[entered] = 0.0
         nearest = np.minimum(np.maximum(np.rint(position), 0.0), n - 1).astype(np.intp)
-        sliding = self.sliding.reshape(-1)[nearest + rows] & ~entered
+        sliding = np.take(self.sliding.reshape(-1), nearest + rows) & ~entered
         # A bristle that entered during the step has been in contact for part of it only.
         with np.errstate(divide='ignore', invalid='ignore'):
             share = np.where(entered, np.minimum(np.maximum(xi / advance[:, None], 0.0), 1.0),
                              1.0)
-        rate = np.stack([v_c - v_long, -v_lat], axis=1)
+        rate = np.empty((self.count, 2))
+        rate[:, 0] = v_c - v_long
+        rate[:, 1] = -v_lat
         speed = np.hypot(rate[:, 0], rate[:, 1])
         mu_static = np.asarray(mu_road, dtype=float)
         mu_kinetic = mu_static * t.friction_factor(speed)[:, None]
@@ -507,8 +512,9 @@ class BrushPatch:
             k_xy = -(k * ex * ey).sum(axis=1)
             residual = force - k_c[:, None] * carcass
             det = k_xx * k_yy - k_xy * k_xy
-            delta = np.stack([(k_yy * residual[:, 0] - k_xy * residual[:, 1]) / det,
-                              (k_xx * residual[:, 1] - k_xy * residual[:, 0]) / det], axis=1)
+            delta = np.empty((self.count, 2))
+            delta[:, 0] = (k_yy * residual[:, 0] - k_xy * residual[:, 1]) / det
+            delta[:, 1] = (k_xx * residual[:, 1] - k_xy * residual[:, 0]) / det
             trial = trial - delta[:, None, :] * share[..., None]
             carcass = carcass + delta
         d, slides, tau, _ = self._return_map(trial, sliding, mu_static, mu_kinetic, pressure)

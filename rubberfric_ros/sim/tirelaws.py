@@ -92,6 +92,8 @@ the sliding speed):
 
 from __future__ import annotations
 
+from typing import Optional
+
 import numpy as np
 
 __all__ = ['CONTACT_LAWS', 'PRESSURE_LAWS', 'FRICTION_LAWS', 'RADIUS_LAWS', 'RELAXATION_LAWS',
@@ -179,12 +181,17 @@ def beta_exponents(edge: float, shift) -> tuple[np.ndarray, np.ndarray]:
     return total * (0.5 - shift) - 1.0, total * (0.5 + shift) - 1.0
 
 
-def beta_shape(u, a, b) -> np.ndarray:
-    """Return ``u^a (1 - u)^b`` on ``u`` in (0, 1) (rows of ``a``, ``b`` broadcast)."""
+def beta_shape(u, a, b, logs: Optional[tuple] = None) -> np.ndarray:
+    """
+    Return ``u^a (1 - u)^b`` on ``u`` in (0, 1) (rows of ``a``, ``b`` broadcast).
+
+    ``logs``: ``(log u, log(1 - u))`` when the caller keeps them (the same ``u`` every step).
+    """
     u = np.asarray(u, dtype=float)
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
-    return np.exp(a[..., None] * np.log(u) + b[..., None] * np.log1p(-u))
+    log_u, log_v = (np.log(u), np.log1p(-u)) if logs is None else logs
+    return np.exp(a[..., None] * log_u + b[..., None] * log_v)
 
 
 def friction_factor(law: str, speed, decay: float, decay_speed: float,
