@@ -38,12 +38,6 @@ def test_make_all_writes_every_png(tmp_path):
     assert {p.name for p in outdir.iterdir()} == EXPECTED
 
 
-def test_cli_figures_lists_paths(tmp_path, capsys):
-    assert cli.main(['figures', str(tmp_path)]) == 0
-    printed = {Path(line).name for line in capsys.readouterr().out.splitlines()}
-    assert EXPECTED <= printed
-
-
 def test_outdir_that_is_a_file_is_an_error(tmp_path, capsys):
     target = tmp_path / 'file'
     target.write_text('x')

@@ -28,6 +28,7 @@ import numpy as np
 import pytest
 from rubberfric_ros import cli
 from rubberfric_ros.figures import friction as figs
+from test_figures_brush import EXPECTED as BRUSH_FIGURES
 
 PNG_SIGNATURE = b'\x89PNG\r\n\x1a\n'
 LAMBDA = 0.82e-3
@@ -95,6 +96,8 @@ def test_cli_figures_default_is_measured_and_option_is_illustrative(tmp_path, ca
                      'payne_illustrative']) == 0
     names = {Path(p).name for p in capsys.readouterr().out.split()}
     assert 'fig_5_10_fitted_moduli.png' not in names and 'fig_5_13_friction_velocity.png' in names
+    # One path a line, the brush model's figures among them.
+    assert BRUSH_FIGURES <= names
     assert cli.main(['figures', str(tmp_path / 'c'), '--viscoelastic', 'nope']) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and 'Traceback' not in err[0]

@@ -195,15 +195,16 @@ def test_noiseless_sensors_give_the_true_slip_through_core_kinematics(quiet, nam
         np.testing.assert_allclose(slip.slip_ratio, truth.slip_ratio, atol=1e-3)
 
 
-def test_same_seed_same_bytes_other_seed_other_noise_same_truth():
-    """Generation is deterministic; another seed changes the noise and the road texture only."""
+def test_other_seed_other_noise_same_truth():
+    """
+    Another seed changes the noise and the road texture only.
+
+    (That the same seed gives the same bag byte for byte is test_bag_io's.)
+    """
     a = realistic.generate('acceleration', seed=3, duration=2.0)
-    b = realistic.generate('acceleration', seed=3, duration=2.0)
     c = realistic.generate('acceleration', seed=4, duration=2.0)
-    assert np.array_equal(a.wheel_speed.values, b.wheel_speed.values)
-    assert np.array_equal(a.tread['rl'].longitudinal, b.tread['rl'].longitudinal)
-    assert np.array_equal(a.truth['rr'].fx, b.truth['rr'].fx)
     assert not np.array_equal(a.wheel_speed.values, c.wheel_speed.values)
+    assert not np.array_equal(a.tread['rl'].longitudinal, c.tread['rl'].longitudinal)
     # The texture differs, so the truth differs a little; the manoeuvre does not.
     np.testing.assert_allclose(a.truth['rr'].fx, c.truth['rr'].fx, rtol=0.05, atol=20.0)
     np.testing.assert_allclose(a.truth['rr'].slip_ratio, c.truth['rr'].slip_ratio, atol=1e-12)
