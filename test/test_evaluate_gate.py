@@ -21,11 +21,12 @@ Broken inputs are made by editing the messages of a bundled bag (rubberfric_ros.
 the wrong parameters files are the bag's vehicle.yaml with one value changed.
 """
 
+import contextlib
+import io
 import json
 import math
 import shutil
 import subprocess
-import sys
 
 from conftest import flat_parameters, REPO_ROOT
 import pytest
@@ -45,9 +46,18 @@ HEALTH_LIMITS = ('load_nis_max', 'load_nis_min', 'load_nis_above_max', 'mu_nis_m
                  'load_law_gated_max')
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, '-m', 'rubberfric_ros.cli', 'evaluate', *args],
-                          cwd=REPO_ROOT, capture_output=True, text=True, timeout=600)
+def _cli(*args) -> subprocess.CompletedProcess:
+    """
+    Run ``rubberfric evaluate`` in this process, its output captured as a process's would be.
+
+    (test_evaluate.py runs the command in a process of its own; here the evaluations are the
+    cost, and a Python start-up per call added a quarter to it.)
+    """
+    from rubberfric_ros.cli import main
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(['evaluate', *args])
+    return subprocess.CompletedProcess(args, code, out.getvalue(), err.getvalue())
 
 
 def _gate_lines(stderr: str) -> list[str]:
