@@ -430,6 +430,33 @@ def test_expected_residual_moments_match_simulation(fit_rho, k):
     assert np.mean(energy) == pytest.approx(moments.energy_poly @ powers, rel=0.02)
 
 
+@pytest.mark.parametrize('n, k, rho', [
+    (8, 3, 0.0), (33, 12, 0.4), (33, 33, -0.3), (130, 0, 0.8), (130, 77, 0.6)])
+def test_residual_moment_polynomials_equal_the_matrix_formula(n, k, rho):
+    # The residual-maker M = I - X (X' W X)^-1 X' W written out as n x n matrices (W the
+    # inverse AR(1) correlation, built from its whitening matrix L, W = L' L), and the sums of
+    # M' M and M' S M along their diagonals counted entry by entry: the code sums them as
+    # correlations of its outer products instead.
+    rng = np.random.default_rng(n + k)
+    xs = np.sort(rng.uniform(0.01, 1.0, n))
+    pp = rng.uniform(0.1, 1.0, n)
+    ya, ys = rng.normal(size=(2, n)), rng.normal(size=(2, n))
+    moments = tread._residual_moments(xs, ya, ys, pp, rho, k, np.zeros(2), np.zeros(2), 2)
+    ahead = np.arange(n) < k
+    columns = [c for c in (np.where(ahead, xs, 0.0), np.where(ahead, 0.0, pp)) if np.any(c)]
+    x = np.stack(columns, axis=1)
+    s = 1.0 / math.sqrt(1.0 - rho * rho)
+    whitening = np.diag(np.r_[1.0, np.full(n - 1, s)]) - np.diag(np.full(n - 1, s * rho), -1)
+    w = whitening.T @ whitening
+    maker = np.eye(n) - x @ np.linalg.inv(x.T @ w @ x) @ x.T @ w
+    shift = np.eye(n, k=1)
+    lag = np.abs(np.subtract.outer(np.arange(n), np.arange(n)))
+    for matrix, poly in ((maker.T @ maker, moments.energy_poly),
+                         (maker.T @ shift @ maker, moments.lag1_poly)):
+        expected = np.array([2.0 * matrix[lag == d].sum() for d in range(n)])
+        np.testing.assert_allclose(poly, expected, rtol=1e-9, atol=1e-9 * np.abs(expected).max())
+
+
 @pytest.mark.parametrize('n', [1.5, 4.0])
 def test_inversion_uses_the_pressure_exponent(n):
     # Noiseless full sliding on the pressure p0 (1 - |2u - 1|^n): mu exactly with the same n.

@@ -71,7 +71,7 @@ MU_SIGNIFICANCE = 3.0
 RHO_MIN = -0.5
 RHO_MAX = 0.95
 # Profiles longer than this get the moments of the noise instead of the exact residual moments
-# (which need n x n matrices): a sensor has a few dozen samples, a pathological message 1e5.
+# (O(n^2) work): a sensor has a few dozen samples, a pathological message 1e5.
 _EXACT_MOMENTS_MAX = 512
 
 
@@ -497,17 +497,13 @@ def _two_regime_fit(xs, ya, ys, pp, rho, sigma_g2) -> _Fit:
     return _Fit(chi, chi_adhesion, m, a, var_unit, a_all)
 
 
-_LAGS: dict = {}
-
-
-def _lags(n: int) -> np.ndarray:
-    """Return |i - j| of an n x n matrix, raveled (the diagonal each entry is on)."""
-    lags = _LAGS.get(n)
-    if lags is None:
-        lags = np.abs(np.subtract.outer(np.arange(n), np.arange(n))).ravel()
-        if n <= 128:
-            _LAGS[n] = lags
-    return lags
+def _band(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Return the sums of the outer product ``u v'`` along its diagonals ``|i - j|`` = 0 .. n-1."""
+    n = u.size
+    c = np.correlate(u, v, 'full')        # c[n - 1 + k] = sum_i u_(i+k) v_i
+    out = c[n - 1:] + c[n - 1::-1]
+    out[0] = c[n - 1]
+    return out
 
 
 def _residual_moments(xs, ya, ys, pp, rho, k, a, m, axes) -> CorrelationMoments:
@@ -529,7 +525,7 @@ def _residual_moments(xs, ya, ys, pp, rho, k, a, m, axes) -> CorrelationMoments:
     lag1 = float(np.sum(r[:, :-1] * r[:, 1:]))
     energy = float(np.sum(r * r))
     if n > _EXACT_MOMENTS_MAX:
-        # Long profiles: the residual bias is O(1/n), and n x n matrices would not fit, so the
+        # Long profiles: the residual bias is O(1/n), not worth O(n^2) work per pass, so the
         # moments of the noise itself: E[lag1] = (n - 1) rho sigma^2, E[energy] = n sigma^2.
         return CorrelationMoments(lag1, energy, np.array([0.0, axes * (n - 1.0)]),
                                   np.array([axes * float(n), 0.0]))
@@ -547,13 +543,37 @@ def _residual_moments(xs, ya, ys, pp, rho, k, a, m, axes) -> CorrelationMoments:
         det = gram[0, 0] * gram[1, 1] - gram[0, 1] * gram[1, 0]
         solved = np.array([[gram[1, 1], -gram[0, 1]], [-gram[1, 0], gram[0, 0]]]) \
             @ weighted / det
-    maker = np.eye(n) - design @ solved
-    # M' S M with S the shift (ones above the diagonal) is M[:-1]' M[1:].
-    lag_matrix = maker[:-1].T @ maker[1:]
-    energy_matrix = maker.T @ maker
-    lags = _lags(n)
-    lag1_poly = axes * np.bincount(lags, weights=lag_matrix.ravel(), minlength=n)
-    energy_poly = axes * np.bincount(lags, weights=energy_matrix.ravel(), minlength=n)
+    # M = I - D B is I less p <= 2 outer products d_k b_k', so M' M and M' S M (S the shift,
+    # ones above the diagonal) are sums of outer products, and their sums along each diagonal
+    # are correlations of the vectors: O(n^2) work and no n x n matrix. (As matrix products
+    # they were O(n^3), and OpenBLAS's threads made a 128-sample pass on a busy 2-core
+    # machine cost 50 ms of CPU instead of 2.)
+    d_rows, b_rows = design.T, solved
+    p = d_rows.shape[0]
+    gram_d = d_rows @ d_rows.T
+    shifted = d_rows[:, :-1] @ d_rows[:, 1:].T      # d_k[:-1] . d_l[1:]
+    ahead_d = np.zeros((p, n))                       # S' d_l: d_l moved one sample back
+    ahead_d[:, :-1] = d_rows[:, 1:]
+    behind_d = np.zeros((p, n))                      # S d_k: one sample forward
+    behind_d[:, 1:] = d_rows[:, :-1]
+    energy_poly = np.zeros(n)
+    lag1_poly = np.zeros(n)
+    energy_poly[0] = n
+    if n > 1:
+        lag1_poly[1] = n - 1
+    for k in range(p):
+        energy_poly -= 2.0 * _band(d_rows[k], b_rows[k])
+        lag1_poly -= _band(ahead_d[k], b_rows[k]) + _band(b_rows[k], behind_d[k])
+        for j in range(k, p):
+            both = _band(b_rows[k], b_rows[j])
+            if j == k:
+                energy_poly += gram_d[k, k] * both
+                lag1_poly += shifted[k, k] * both
+            else:
+                energy_poly += (gram_d[k, j] + gram_d[j, k]) * both
+                lag1_poly += (shifted[k, j] + shifted[j, k]) * both
+    lag1_poly *= axes
+    energy_poly *= axes
     return CorrelationMoments(lag1, energy, lag1_poly, energy_poly)
 
 
