@@ -54,7 +54,9 @@ def _first_crossing(mat, patch, slip):
         return float(mat.shear_stress(slip * xi / patch.tread_thickness)) \
             - q * (xi / length) * (1 - xi / length)
     grid = np.linspace(length * 1e-9, length, 4001)
-    values = np.array([excess(x) for x in grid])
+    # The scan as arrays (the same law and parabola); brentq refines on the floats.
+    values = mat.shear_stress(slip * grid / patch.tread_thickness) \
+        - q * (grid / length) * (1 - grid / length)
     if values[0] >= 0:
         return 0.0
     k = int(np.argmax(values >= 0))

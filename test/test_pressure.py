@@ -62,7 +62,11 @@ def first_crossing(mat, patch, slip, mu):
         return float(mat.shear_stress(slip * xi / patch.tread_thickness)) \
             - mu * pressure(patch, xi)
     grid = np.linspace(length * 1e-9, length, 8001)
-    values = np.array([excess(x) for x in grid])
+    # The scan on all points at once (the same law and pressure, as arrays); brentq refines on
+    # the floats.
+    n, p0 = patch.pressure_exponent, pressure(patch, 0.5 * length)
+    values = mat.shear_stress(slip * grid / patch.tread_thickness) \
+        - mu * p0 * (1.0 - np.abs(2.0 * grid / length - 1.0) ** n)
     if values[0] >= 0:
         return 0.0
     k = int(np.argmax(values >= 0))
