@@ -73,6 +73,9 @@ RHO_MAX = 0.95
 # Profiles longer than this get the moments of the noise instead of the exact residual moments
 # (O(n^2) work): a sensor has a few dozen samples, a pathological message 1e5.
 _EXACT_MOMENTS_MAX = 512
+# The noise correlation's root is found to this width of its bracket (what bisection reached in
+# 50 halvings of [RHO_MIN, RHO_MAX]).
+_RHO_RESOLUTION = (RHO_MAX - RHO_MIN) * 2.0 ** -50
 
 
 class ShearMaterial(Protocol):
@@ -371,10 +374,11 @@ class CorrelationMoments:
         """
         Return rho [-] solving lag1 / energy = E[lag1] / E[energy] (method of moments), clipped.
 
-        The expected ratio rises with rho; it is solved by bisection on [RHO_MIN, RHO_MAX],
-        the polynomial evaluated by Horner's rule on floats (a few dozen coefficients: a numpy
-        call per evaluation cost more than the arithmetic). No residual energy (a noiseless
-        profile) gives 0.
+        The expected ratio rises with rho; the root is bracketed on [RHO_MIN, RHO_MAX] and
+        found by Newton's method kept inside the bracket (a step that leaves it, or does not
+        halve it, is a bisection), the polynomial and its slope evaluated by Horner's rule on
+        floats: some 6 evaluations where bisection to the same resolution took 52. No
+        residual energy (a noiseless profile) gives 0.
         """
         if not self.energy > 0.0 or not np.all(np.isfinite(self.lag1_poly)):
             return 0.0
@@ -384,22 +388,33 @@ class CorrelationMoments:
                         - observed * _padded(self.energy_poly, size))[::-1].tolist()
 
         def excess(rho):
-            value = 0.0
+            value = slope = 0.0
             for c in coefficients:
+                slope = slope * rho + value
                 value = value * rho + c
-            return value
+            return value, slope
         lo, hi = RHO_MIN, RHO_MAX
-        if excess(lo) >= 0.0:
+        if excess(lo)[0] >= 0.0:
             return lo
-        if excess(hi) <= 0.0:
+        if excess(hi)[0] <= 0.0:
             return hi
-        for _ in range(50):
-            mid = 0.5 * (lo + hi)
-            if excess(mid) < 0.0:
-                lo = mid
+        rho = 0.5 * (lo + hi)
+        for _ in range(100):
+            value, slope = excess(rho)
+            if value < 0.0:
+                lo = rho
             else:
-                hi = mid
-        return 0.5 * (lo + hi)
+                hi = rho
+            if value == 0.0 or hi - lo <= _RHO_RESOLUTION:
+                break
+            width = hi - lo
+            step = rho - value / slope if slope > 0.0 else math.nan
+            # Newton inside the bracket while it converges; a bisection otherwise.
+            rho = step if lo < step < hi and abs(step - rho) < 0.5 * width \
+                else 0.5 * (lo + hi)
+            if rho in (lo, hi):
+                break
+        return rho
 
 
 def _padded(values: np.ndarray, size: int) -> np.ndarray:
