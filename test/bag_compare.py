@@ -58,6 +58,13 @@ def _fields(message, prefix: str = '') -> dict:
 
 
 def _close(a, b) -> bool:
+    if type(a) is float and type(b) is float:
+        # Most fields are scalars: the same test without numpy's per-call cost.
+        if math.isnan(a) or math.isnan(b):
+            return math.isnan(a) and math.isnan(b)
+        return abs(a - b) <= RTOL * max(abs(a), abs(b)) + ATOL
+    if type(a) in (int, str, bool) and type(a) is type(b):
+        return a == b
     a, b = np.asarray(a), np.asarray(b)
     if a.shape != b.shape or a.dtype.kind != b.dtype.kind:
         return False
