@@ -32,13 +32,11 @@ Run from the repository root: ``python bench/bench_breakaway.py [--baseline REV]
 from __future__ import annotations
 
 import argparse
-import importlib.util
 from pathlib import Path
-import subprocess
 import sys
-import tempfile
 import time
 
+from baseline import module_at
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -54,15 +52,7 @@ BASELINE = '5682918'
 
 def baseline_module(rev: str):
     """Import brush.py of commit ``rev`` as a module of its own."""
-    text = subprocess.run(['git', '-C', str(ROOT), 'show', f'{rev}:rubberfric_ros/core/tire/'
-                           'brush.py'], check=True, capture_output=True, text=True).stdout
-    path = Path(tempfile.mkdtemp()) / 'brush_baseline.py'
-    path.write_text(text)
-    spec = importlib.util.spec_from_file_location('brush_baseline', path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module          # its dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
+    return module_at(rev, 'rubberfric_ros/core/tire/brush.py', 'brush_baseline')
 
 
 def inputs(count: int, seed: int = 1):

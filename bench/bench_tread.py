@@ -31,15 +31,13 @@ samples on). Run from the repository root: ``python bench/bench_tread.py [--base
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import math
 import os
 from pathlib import Path
-import subprocess
 import sys
-import tempfile
 import time
 
+from baseline import module_at
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -55,16 +53,7 @@ FZ, WIDTH, LENGTH, L0 = 1962.0, 0.16, 0.10, 0.008
 
 def baseline_module(rev: str):
     """Import tread.py of commit ``rev`` as a module of its own."""
-    text = subprocess.run(['git', '-C', str(ROOT), 'show', f'{rev}:rubberfric_ros/core/'
-                           'estimation/tread.py'], check=True, capture_output=True,
-                          text=True).stdout
-    path = Path(tempfile.mkdtemp()) / 'tread_baseline.py'
-    path.write_text(text)
-    spec = importlib.util.spec_from_file_location('tread_baseline', path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module          # its dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
+    return module_at(rev, 'rubberfric_ros/core/estimation/tread.py', 'tread_baseline')
 
 
 def profiles(module, samples: int, count: int, seed: int = 3) -> list:
