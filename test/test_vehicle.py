@@ -431,7 +431,7 @@ def test_interpolation_between_finite_extremes_is_the_convex_value_and_nan_stays
     # b - a overflows; 0.4 a + 0.6 b does not.
     assert _interpolate(low, high, 1.006).angle == pytest.approx(0.4 * -1.7e308 + 0.6 * 1.7e308)
     # Past the last sample the slope leaves the float range: the last sample is held.
-    assert _extrapolate(low, high, 1.014, 0.05).angle == 1.7e308
+    assert _extrapolate(low, high, 1.014, 0.05)[0].angle == 1.7e308
     # A NaN sample is not hidden by the overflow fallback: the estimator must see it.
     bad = Sample(1.01, SteeringSample(1.01, math.nan))
     assert math.isnan(_interpolate(low, bad, 1.002).angle)

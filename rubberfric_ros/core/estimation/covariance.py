@@ -31,6 +31,18 @@ NaN follows the message convention "not known": the Fz entries are NaN while the
 ``normal_load`` parameter (no variance), the Mz entries while neither input has a variance.
 The per-cycle function is numpy-free on purpose (it runs once per cycle); the block one
 (:func:`wrench_covariance_block`) makes the same operations over the arrays of a block.
+
+A cycle whose velocity (or steering angle) was extrapolated past its last sample rather than
+interpolated at the stamp (``sync_wait`` 0; :mod:`.extrapolation`) carries that input's
+covariance too. :func:`extrapolation_covariance` carries it to the wheel-frame velocity (the
+rigid-body map and the rotation by the steering angle are linear in the body velocity, and the
+steering angle turns (v_long, v_lat) by d(v_long, v_lat)/d delta = (v_lat, -v_long)), from there
+to the slip ratio and angle (their derivatives, below) and to the wrench through the model's
+derivatives with respect to the slip (:func:`slip_derivatives`, central differences of the
+brush model). The transient slip's relaxation is left out: its relaxed slip is a weighted mean
+of the recent kinematic slips, whose extrapolation errors are of the same size or smaller. The
+friction's dependence on the sliding speed is left out too (second order next to the slip's).
+One implementation for one cycle (floats) and for a block (arrays).
 """
 
 from __future__ import annotations
@@ -40,10 +52,16 @@ import math
 
 import numpy as np
 
-__all__ = ['WrenchCovariance', 'wrench_covariance', 'wrench_covariance_block', 'AXES']
+__all__ = ['WrenchCovariance', 'wrench_covariance', 'wrench_covariance_block', 'AXES',
+           'extrapolation_covariance', 'slip_derivatives', 'SLIP_STEP']
 
 # Order of the matrix rows and columns.
 AXES = ('fx', 'fy', 'fz', 'mz')
+# Step of the central differences of the wrench in the slip ratio [-] and angle [rad]: the
+# brush model's breakaway is solved to round-off, so the differences are good to ~1e-9 relative.
+SLIP_STEP = 1e-6
+# The slip angle's domain, as the estimator keeps it [rad].
+_MAX_SLIP_ANGLE = 0.5 * math.pi - 1e-9
 
 
 @dataclass(frozen=True)
@@ -131,3 +149,79 @@ def wrench_covariance_block(sensitivities, load_variance, level_variance,
             np.where(moment, jx * jm * vf + kx * km * vm, nan),
             np.where(moment, jy * jm * vf + ky * km * vm, nan),
             np.where(known_load, jm * vf, nan))
+
+
+def slip_derivatives(wrench, slip_ratio, slip_angle) -> tuple:
+    """
+    Return the derivatives of (Fx, Fy, Mz) in the slip ratio and the slip angle.
+
+    ``wrench(ratio, angle)`` returns (Fx [N], Fy [N], Mz [N m]) of the model; floats for one
+    cycle, arrays for a block. Central differences of :data:`SLIP_STEP`, one-sided at the
+    ends of the domains. Returns (dFx/ds, dFy/ds, dMz/ds [N, N, N m], dFx/da, dFy/da,
+    dMz/da [N/rad, N/rad, N m/rad]).
+    """
+    h = SLIP_STEP
+    up = np.minimum(slip_ratio + h, 1.0)
+    down = np.maximum(slip_ratio - h, -1.0)
+    plus, minus = wrench(up, slip_angle), wrench(down, slip_angle)
+    ds = up - down
+    left = np.minimum(slip_angle + h, _MAX_SLIP_ANGLE)
+    right = np.maximum(slip_angle - h, -_MAX_SLIP_ANGLE)
+    ahead, behind = wrench(slip_ratio, left), wrench(slip_ratio, right)
+    da = left - right
+    return tuple((p - m) / ds for p, m in zip(plus, minus)) \
+        + tuple((p - m) / da for p, m in zip(ahead, behind))
+
+
+def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float, angle,
+                             v_long, v_lat, circumferential_speed, derivatives) -> tuple:
+    """
+    Return the wrench covariance an extrapolated input adds (floats or arrays of a block).
+
+    ``velocity`` the packed covariance of (vx, vy, yaw_rate) (vx vx [m^2/s^2], vy vy, r r
+    [rad^2/s^2], vx vy, vx r, vy r; :class:`~.extrapolation.SlopeMoments`), zeros when not
+    extrapolated; ``steering`` the steering angle's variance [rad^2] (0: none); ``wheel_x``,
+    ``wheel_y`` [m] the wheel centre, ``angle`` [rad] the steering angle; ``v_long``,
+    ``v_lat`` [m/s] the wheel-frame velocity and ``circumferential_speed`` [m/s] the wheel's,
+    where the slip is taken; ``derivatives`` :func:`slip_derivatives`. Returns the entries
+    (fx fx, fy fy, mz mz, fx fy, fx mz, fy mz) [N^2, N^2, N^2 m^2, N^2, N^2 m, N^2 m].
+    """
+    cxx, cyy, crr, cxy, cxr, cyr = velocity
+    c, s = np.cos(angle), np.sin(angle)
+    # d(v_long, v_lat) / d(vx, vy, r): the rigid-body map, then the rotation by the angle.
+    lx, ly, lr = c, s, s * wheel_x - c * wheel_y
+    tx, ty, tr = -s, c, c * wheel_x + s * wheel_y
+    # P = L C L^T of (v_long, v_lat), plus the steering angle's share.
+    p_ll = (lx * lx * cxx + ly * ly * cyy + lr * lr * crr
+            + 2.0 * (lx * ly * cxy + lx * lr * cxr + ly * lr * cyr))
+    p_tt = (tx * tx * cxx + ty * ty * cyy + tr * tr * crr
+            + 2.0 * (tx * ty * cxy + tx * tr * cxr + ty * tr * cyr))
+    p_lt = (lx * tx * cxx + ly * ty * cyy + lr * tr * crr + (lx * ty + ly * tx) * cxy
+            + (lx * tr + lr * tx) * cxr + (ly * tr + lr * ty) * cyr)
+    p_ll = p_ll + v_lat * v_lat * steering
+    p_tt = p_tt + v_long * v_long * steering
+    p_lt = p_lt - v_lat * v_long * steering
+    # The slip ratio (vc - v_long) / max(|v_long|, |vc|) in v_long (it has no v_lat), zero
+    # where it is clipped at +-1; the slip angle atan2(-v_lat, |v_long|).
+    speed_long, vc = np.abs(v_long), np.abs(circumferential_speed)
+    denominator = np.maximum(speed_long, vc)
+    safe = np.where(denominator > 0.0, denominator, 1.0)
+    ratio = (circumferential_speed - v_long) / safe
+    k_sl = np.where(speed_long >= vc, -np.sign(v_long) * circumferential_speed / (safe * safe),
+                    -1.0 / safe)
+    k_sl = np.where((np.abs(ratio) < 1.0) & (denominator > 0.0), k_sl, 0.0)
+    square = v_long * v_long + v_lat * v_lat
+    square = np.where(square > 0.0, square, 1.0)
+    k_al = np.sign(v_long) * v_lat / square
+    k_at = -speed_long / square
+    # S = K P K^T of (slip ratio, slip angle).
+    s_ss = k_sl * k_sl * p_ll
+    s_aa = k_al * k_al * p_ll + 2.0 * k_al * k_at * p_lt + k_at * k_at * p_tt
+    s_sa = k_sl * (k_al * p_ll + k_at * p_lt)
+    # G S G^T of (Fx, Fy, Mz).
+    gxs, gys, gms, gxa, gya, gma = derivatives
+
+    def entry(a_s, a_a, b_s, b_a):
+        return a_s * b_s * s_ss + a_a * b_a * s_aa + (a_s * b_a + a_a * b_s) * s_sa
+    return (entry(gxs, gxa, gxs, gxa), entry(gys, gya, gys, gya), entry(gms, gma, gms, gma),
+            entry(gxs, gxa, gys, gya), entry(gxs, gxa, gms, gma), entry(gys, gya, gms, gma))

@@ -53,7 +53,8 @@ from typing import Optional
 
 import numpy as np
 
-from rubberfric_ros.core.estimation.covariance import (wrench_covariance,
+from rubberfric_ros.core.estimation.covariance import (extrapolation_covariance,
+                                                       slip_derivatives, wrench_covariance,
                                                        wrench_covariance_block,
                                                        WrenchCovariance)
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
@@ -394,6 +395,9 @@ class VelocitySample:
     so that cycles report INVALID_INPUT until a good one arrives). ``ax``, ``ay`` [m/s^2] are
     the body acceleration (dv_x/dt - r v_y, dv_y/dt + r v_x) over the recent samples, filled
     in by the channel (NaN: not known; the load-transfer term is then left out).
+    ``extrapolation`` is set on a sample extrapolated (or held) to a cycle's stamp rather than
+    measured or interpolated there: the covariance that adds, packed (vx vx, vy vy, r r
+    [m^2/s^2, m^2/s^2, rad^2/s^2], vx vy, vx r, vy r; :mod:`.extrapolation`); None: none.
     """
 
     stamp: float
@@ -403,15 +407,21 @@ class VelocitySample:
     reason: str = ''
     ax: float = math.nan
     ay: float = math.nan
+    extrapolation: Optional[tuple] = None
 
 
 @dataclass(frozen=True)
 class SteeringSample:
-    """Road-wheel angle [rad, + left] at ``stamp`` [s]; ``reason`` as in VelocitySample."""
+    """
+    Road-wheel angle [rad, + left] at ``stamp`` [s]; ``reason`` as in VelocitySample.
+
+    ``extrapolation`` [rad^2] the variance an extrapolation to a cycle's stamp adds (0.0: none).
+    """
 
     stamp: float
     angle: float
     reason: str = ''
+    extrapolation: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -513,6 +523,12 @@ _CYCLE_FIELD_NAMES = tuple(f.name for f in fields(CycleResult))
 _WRENCH_FIELD_NAMES = tuple(f.name for f in fields(Wrench))
 _COVARIANCE_FIELD_NAMES = tuple(f.name for f in fields(WrenchCovariance))
 _SENSITIVITY_VALUES = attrgetter('fx_mu', 'fy_mu', 'mz_mu', 'fx_fz', 'fy_fz', 'mz_fz')
+# The wrench covariance entries an extrapolated input adds to (no Fz: the load does not move
+# with the velocity), in the order of covariance.extrapolation_covariance, and their places
+# among WrenchCovariance's fields.
+_EXTRAPOLATED_ENTRIES = ('fx_fx', 'fy_fy', 'mz_mz', 'fx_fy', 'fx_mz', 'fy_mz')
+_EXTRAPOLATED_INDICES = tuple(_COVARIANCE_FIELD_NAMES.index(n) for n in _EXTRAPOLATED_ENTRIES)
+_NO_VELOCITY_COVARIANCE = (0.0,) * 6
 
 
 @dataclass(frozen=True)
@@ -909,9 +925,11 @@ class TireEstimator:
             v_long, v_lat, wheel_speed, c.effective_radius, c.min_speed)
         slip_angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, slip_angle))
         kinematic_ratio, kinematic_angle = slip_ratio, slip_angle
+        corrected = raw
         if self._offset.enabled:
             offset = self._offset.at(stamp)
             if offset[0] != 0.0 or offset[1] != 0.0:
+                corrected = (raw[0] + offset[0], raw[1] + offset[1])
                 slip_ratio, slip_angle, sliding, low_speed, centre_speed, _ = slip_state_floats(
                     raw[0] + offset[0], raw[1] + offset[1], wheel_speed, c.effective_radius,
                     c.min_speed)
@@ -971,6 +989,16 @@ class TireEstimator:
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
         cov = wrench_covariance(d, fz_variance, slide_variance, var_model)
+        turn = steering.extrapolation if self._needs_steering and steering is not None else 0.0
+        if velocity.extrapolation is not None or turn:
+            def wrench_at(ratio, angle_):
+                return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
+                                            mu=mu_slide, strain_cap=False)[:3]
+            added = self._extrapolation_added(
+                wrench_at, velocity.extrapolation, turn, angle, corrected, wheel_speed,
+                model_ratio, model_angle)
+            cov = replace(cov, **{name: float(getattr(cov, name) + value)
+                                  for name, value in zip(_EXTRAPOLATED_ENTRIES, added)})
         stds = (math.sqrt(cov.fx_fx), math.sqrt(cov.fy_fy), math.sqrt(cov.mz_mz))
         # Every field known: built directly (this is the 1 kHz path).
         fields_ = _built(FrictionFields, FRICTION_FIELD_NAMES, (
@@ -986,6 +1014,24 @@ class TireEstimator:
         wrench = _built(Wrench, _WRENCH_FIELD_NAMES, (fx, fy, fz, mz))
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
+
+    def _extrapolation_added(self, wrench, velocity, steering, angle, corrected, wheel_speed,
+                             model_ratio, model_angle) -> tuple:
+        """
+        Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
+
+        ``wrench(ratio, angle)`` the model's (Fx, Fy, Mz) at this cycle's load and friction;
+        ``velocity`` the body velocity's packed covariance (None: zeros), ``steering`` the
+        angle's variance [rad^2]; ``corrected`` the wheel-frame velocity the model's slip is
+        taken at [m/s]: floats for one cycle, arrays for a block (:meth:`cycle_block`), the one
+        place both paths compute it (:func:`~.covariance.extrapolation_covariance`).
+        """
+        c = self._config
+        derivatives = slip_derivatives(wrench, model_ratio, model_angle)
+        return extrapolation_covariance(
+            _NO_VELOCITY_COVARIANCE if velocity is None else velocity, steering, c.wheel_x,
+            c.wheel_y, angle, corrected[0], corrected[1], wheel_speed * c.effective_radius,
+            derivatives)
 
     def saturation_friction(self, level, mu_hysteresis, sliding_friction):
         """
@@ -1124,6 +1170,14 @@ class TireEstimator:
                                   c.pressure_exponent)
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
                                       (c.force_model_error * fz) ** 2)
+        extrapolated = [i for i, (v, s) in enumerate(zip(velocities, steerings))
+                        if v.extrapolation is not None
+                        or (self._needs_steering and s.extrapolation)]
+        if extrapolated:
+            cov = self._block_extrapolation(cov, extrapolated, velocities, steerings, fz, length,
+                                            mu_slide, angle, v_long, v_lat, wheel, model_ratio,
+                                            model_angle, bx if self._offset.enabled else None,
+                                            by if self._offset.enabled else None)
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1165,6 +1219,32 @@ class TireEstimator:
         if sigma > 0.0:
             self._transient = transient
         return out
+
+    def _block_extrapolation(self, cov, rows, velocities, steerings, fz, length, mu_slide, angle,
+                             v_long, v_lat, wheel, model_ratio, model_angle, bx, by) -> tuple:
+        """Return the block's covariance entries with the extrapolated cycles' ``rows`` added."""
+        c = self._config
+        at = np.array(rows)
+        velocity = np.array([velocities[i].extrapolation or _NO_VELOCITY_COVARIANCE
+                             for i in rows], dtype=float).T
+        turn = np.array([steerings[i].extrapolation if self._needs_steering else 0.0
+                         for i in rows], dtype=float)
+        corrected = (v_long[at], v_lat[at]) if bx is None \
+            else (v_long[at] + bx[at], v_lat[at] + by[at])
+        fz_, length_, mu_ = fz[at], length[at], mu_slide[at]
+
+        def wrench_at(ratio, angle_):
+            return combined_slip_block(self._material, fz_, length_, c.contact_width,
+                                       c.tread_thickness, ratio, angle_, mu_,
+                                       c.pressure_exponent, c.camber, c.effective_radius)[:3]
+        added = self._extrapolation_added(wrench_at, tuple(velocity), turn, angle[at], corrected,
+                                          wheel[at], model_ratio[at], model_angle[at])
+        cov = list(cov)
+        for index, value in zip(_EXTRAPOLATED_INDICES, added):
+            entry = np.array(cov[index], dtype=float)
+            entry[at] = entry[at] + value
+            cov[index] = entry
+        return tuple(cov)
 
     def _cycle_patch(self, fz: float, length: float) -> ContactPatch:
         """Return the contact patch of a cycle's load [N] and length [m] (as :meth:`cycle`)."""

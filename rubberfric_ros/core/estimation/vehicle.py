@@ -33,7 +33,9 @@ Synchronisation at the stamp (tag I6): a cycle at stamp t is evaluated with the 
 and the steering angle *at* t, interpolated linearly between the samples on either side of t.
 It waits for the later of the two, but only until some input of the tire carries a stamp
 ``sync_wait`` past t; then it uses what there is: the last sample, extrapolated along its last
-two samples by at most one sample interval (or a sample just ahead of t, held). Stamps decide
+two samples by at most one sample interval (or a sample just ahead of t, held), with the
+covariance of what extrapolating adds (:mod:`.extrapolation`) in the sample's ``extrapolation``
+for the estimator to add to the wrench covariance. Stamps decide
 everything, so the arrival order of the topics (live replay) gives the cycles that processing
 the same bag in stamp order gives. :meth:`TireChannel.flush` completes the waiting cycles when
 the inputs stop.
@@ -57,6 +59,7 @@ from rubberfric_ros.core.estimation.estimator import (_built, CycleResult, Estim
                                                       SteeringSample, TireEstimator,
                                                       TreadProfile, TreadResult,
                                                       VelocitySample)
+from rubberfric_ros.core.estimation.extrapolation import SlopeMoments
 from rubberfric_ros.core.estimation.load_law import VehicleLoadLaw
 from rubberfric_ros.core.estimation.params import PARAMETERS_BY_NAME
 from rubberfric_ros.core.estimation.sync import LatestSampleSync, Sample
@@ -197,6 +200,8 @@ class TireChannel:
         self.before_apply = None
         # What the friction filter did with each applied pass (accepted, rejected, ...).
         self.mu_updates: Counter = Counter()
+        # Slope changes of the inputs, for the variance of an extrapolated sample.
+        self._moments = {_VELOCITY: SlopeMoments(3), _STEERING: SlopeMoments(1)}
 
     @property
     def config(self) -> EstimatorConfig:
@@ -248,6 +253,9 @@ class TireChannel:
             sample = VelocitySample(sample.stamp, sample.vx, sample.vy, sample.yaw_rate,
                                     sample.reason, ax, ay)
         self._sync.put(_VELOCITY, sample.stamp, sample)
+        if not sample.reason:
+            self._moments[_VELOCITY].add(sample.stamp, (sample.vx, sample.vy, sample.yaw_rate),
+                                         self.estimator.config.max_input_age)
         self._horizon = max(self._horizon, sample.stamp)
         return self._complete()
 
@@ -256,6 +264,9 @@ class TireChannel:
         if not self.estimator.config.steering_joint:
             return []
         self._sync.put(_STEERING, sample.stamp, sample)
+        if not sample.reason:
+            self._moments[_STEERING].add(sample.stamp, (sample.angle,),
+                                         self.estimator.config.max_input_age)
         self._horizon = max(self._horizon, sample.stamp)
         return self._complete()
 
@@ -418,10 +429,18 @@ class TireChannel:
         if before_ok and after_ok and not after.value.reason:
             return _interpolate(before, after, stamp)
         if before_ok:
-            return _extrapolate(self._sync.previous(name, before), before, stamp, max_age)
+            value, interval = _extrapolate(self._sync.previous(name, before), before, stamp,
+                                           max_age)
+            if stamp > before.stamp:
+                value = _with_extrapolation(
+                    value, self._moments[name].covariance(stamp - before.stamp, interval))
+            return value
         if after_ok:
             # A fresh sample just ahead beats a stale one behind (clock jitter, a dropout).
-            return after.value
+            if after.value.reason:
+                return after.value
+            return _with_extrapolation(after.value,
+                                       self._moments[name].covariance(after.stamp - stamp, 0.0))
         if before is not None:
             return before.value
         return None if after is None else after.value
@@ -523,31 +542,47 @@ def _interpolate(before: Sample, after: Sample, stamp: float):
         return _built(VelocitySample, _VELOCITY_NAMES, (
             stamp, _blend(a.vx, b.vx, w, near.vx), _blend(a.vy, b.vy, w, near.vy),
             _blend(a.yaw_rate, b.yaw_rate, w, near.yaw_rate), '',
-            _blend(a.ax, b.ax, w, near.ax), _blend(a.ay, b.ay, w, near.ay)))
+            _blend(a.ax, b.ax, w, near.ax), _blend(a.ay, b.ay, w, near.ay), None))
     return SteeringSample(stamp, _blend(a.angle, b.angle, w, near.angle))
 
 
-def _extrapolate(previous: Optional[Sample], last: Sample, stamp: float, max_age: float):
+def _extrapolate(previous: Optional[Sample], last: Sample, stamp: float,
+                 max_age: float) -> tuple:
     """
-    Return ``last`` extrapolated along (previous, last) to ``stamp``, by one interval at most.
+    Return (``last`` extrapolated along (previous, last) to ``stamp``, the interval [s]).
 
-    The result keeps ``last``'s stamp, so its age is still checked against max_input_age; an
-    unusable or missing previous sample, or one more than ``max_age`` [s] before ``last`` (a
-    dropout: its slope says nothing about now), leaves ``last`` as it is (held), and so does a
-    slope whose extrapolation overflows.
+    By one interval at most. The result keeps ``last``'s stamp, so its age is still checked
+    against max_input_age; an unusable or missing previous sample, or one more than ``max_age``
+    [s] before ``last`` (a dropout: its slope says nothing about now), leaves ``last`` as it is
+    (held, interval 0.0), and so does a slope whose extrapolation overflows.
     """
     if previous is None or previous.value.reason or not stamp > last.stamp:
-        return last.value
+        return last.value, 0.0
     interval = last.stamp - previous.stamp
     if not 0.0 < interval <= max_age:
-        return last.value
+        return last.value, 0.0
     w = -min(stamp - last.stamp, interval) / interval
     a, b = previous.value, last.value
     if isinstance(b, VelocitySample):
         # The acceleration is held: it already is a slope over the recent samples.
         return VelocitySample(b.stamp, _blend(b.vx, a.vx, w, b.vx), _blend(b.vy, a.vy, w, b.vy),
-                              _blend(b.yaw_rate, a.yaw_rate, w, b.yaw_rate), '', b.ax, b.ay)
-    return SteeringSample(b.stamp, _blend(b.angle, a.angle, w, b.angle))
+                              _blend(b.yaw_rate, a.yaw_rate, w, b.yaw_rate), '', b.ax,
+                              b.ay), interval
+    return SteeringSample(b.stamp, _blend(b.angle, a.angle, w, b.angle)), interval
+
+
+def _with_extrapolation(value, covariance: Optional[tuple]):
+    """
+    Return the velocity or steering sample ``value`` carrying ``covariance`` (packed).
+
+    None (the moments not known yet, the first samples) leaves the sample as it is.
+    """
+    if covariance is None:
+        return value
+    if isinstance(value, VelocitySample):
+        return VelocitySample(value.stamp, value.vx, value.vy, value.yaw_rate, value.reason,
+                              value.ax, value.ay, covariance)
+    return SteeringSample(value.stamp, value.angle, value.reason, covariance[0])
 
 
 def in_stamp_order(batches: Sequence[list[TireCycle]]) -> list[TireCycle]:
