@@ -38,7 +38,7 @@ covariance too. :func:`extrapolation_covariance` carries it to the wheel-frame v
 rigid-body map and the rotation by the steering angle are linear in the body velocity, and the
 steering angle turns (v_long, v_lat) by d(v_long, v_lat)/d delta = (v_lat, -v_long)), from there
 to the slip ratio and angle (their derivatives, below) and to the wrench through the model's
-derivatives with respect to the slip (:func:`slip_derivatives`, central differences of the
+derivatives with respect to the slip (:func:`slip_derivatives`, forward differences of the
 brush model). The transient slip's relaxation is left out: its relaxed slip is a weighted mean
 of the recent kinematic slips, whose extrapolation errors are of the same size or smaller. The
 friction's dependence on the sliding speed is left out too (second order next to the slip's).
@@ -53,12 +53,12 @@ import math
 import numpy as np
 
 __all__ = ['WrenchCovariance', 'wrench_covariance', 'wrench_covariance_block', 'AXES',
-           'extrapolation_covariance', 'slip_derivatives', 'SLIP_STEP']
+           'extrapolation_covariance', 'slip_derivatives', 'SLIP_STEP', 'FLOATS', 'ARRAYS']
 
 # Order of the matrix rows and columns.
 AXES = ('fx', 'fy', 'fz', 'mz')
-# Step of the central differences of the wrench in the slip ratio [-] and angle [rad]: the
-# brush model's breakaway is solved to round-off, so the differences are good to ~1e-9 relative.
+# Step of the differences of the wrench in the slip ratio [-] and angle [rad]: the brush
+# model's breakaway is solved to round-off, far below what this step resolves.
 SLIP_STEP = 1e-6
 # The slip angle's domain, as the estimator keeps it [rad].
 _MAX_SLIP_ANGLE = 0.5 * math.pi - 1e-9
@@ -151,30 +151,61 @@ def wrench_covariance_block(sensitivities, load_variance, level_variance,
             np.where(known_load, jm * vf, nan))
 
 
-def slip_derivatives(wrench, slip_ratio, slip_angle) -> tuple:
+class _Floats:
+    """The branch and elementary functions of :func:`extrapolation_covariance` on floats."""
+
+    @staticmethod
+    def where(condition, a, b):
+        return a if condition else b
+
+    abs = staticmethod(abs)
+    cos = staticmethod(math.cos)
+    sin = staticmethod(math.sin)
+    maximum = staticmethod(max)
+
+    @staticmethod
+    def sign(x):
+        return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
+
+
+class _Arrays:
+    """The same element by element on the arrays of a block."""
+
+    where = staticmethod(np.where)
+    abs = staticmethod(np.abs)
+    cos = staticmethod(np.cos)
+    sin = staticmethod(np.sin)
+    maximum = staticmethod(np.maximum)
+    sign = staticmethod(np.sign)
+
+
+FLOATS = _Floats()
+ARRAYS = _Arrays()
+
+
+def slip_derivatives(wrench, slip_ratio, slip_angle, base, ops=FLOATS) -> tuple:
     """
     Return the derivatives of (Fx, Fy, Mz) in the slip ratio and the slip angle.
 
-    ``wrench(ratio, angle)`` returns (Fx [N], Fy [N], Mz [N m]) of the model; floats for one
-    cycle, arrays for a block. Central differences of :data:`SLIP_STEP`, one-sided at the
-    ends of the domains. Returns (dFx/ds, dFy/ds, dMz/ds [N, N, N m], dFx/da, dFy/da,
-    dMz/da [N/rad, N/rad, N m/rad]).
+    ``wrench(ratio, angle)`` returns (Fx [N], Fy [N], Mz [N m]) of the model and ``base`` its
+    value at (``slip_ratio``, ``slip_angle``); floats for one cycle (``ops`` :data:`FLOATS`),
+    arrays for a block (:data:`ARRAYS`). Forward differences of :data:`SLIP_STEP` (backward
+    at the upper ends of the domains): two model runs, a relative error of about the step over
+    the slip, ample for a variance. Returns (dFx/ds, dFy/ds, dMz/ds [N, N, N m], dFx/da,
+    dFy/da, dMz/da [N/rad, N/rad, N m/rad]).
     """
     h = SLIP_STEP
-    up = np.minimum(slip_ratio + h, 1.0)
-    down = np.maximum(slip_ratio - h, -1.0)
-    plus, minus = wrench(up, slip_angle), wrench(down, slip_angle)
-    ds = up - down
-    left = np.minimum(slip_angle + h, _MAX_SLIP_ANGLE)
-    right = np.maximum(slip_angle - h, -_MAX_SLIP_ANGLE)
-    ahead, behind = wrench(slip_ratio, left), wrench(slip_ratio, right)
-    da = left - right
-    return tuple((p - m) / ds for p, m in zip(plus, minus)) \
-        + tuple((p - m) / da for p, m in zip(ahead, behind))
+    ratio = ops.where(slip_ratio + h <= 1.0, slip_ratio + h, slip_ratio - h)
+    angle = ops.where(slip_angle + h <= _MAX_SLIP_ANGLE, slip_angle + h, slip_angle - h)
+    ds, da = ratio - slip_ratio, angle - slip_angle
+    moved_ratio, moved_angle = wrench(ratio, slip_angle), wrench(slip_ratio, angle)
+    return tuple((m - b) / ds for m, b in zip(moved_ratio, base)) \
+        + tuple((m - b) / da for m, b in zip(moved_angle, base))
 
 
 def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float, angle,
-                             v_long, v_lat, circumferential_speed, derivatives) -> tuple:
+                             v_long, v_lat, circumferential_speed, derivatives,
+                             ops=FLOATS) -> tuple:
     """
     Return the wrench covariance an extrapolated input adds (floats or arrays of a block).
 
@@ -183,11 +214,12 @@ def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float,
     extrapolated; ``steering`` the steering angle's variance [rad^2] (0: none); ``wheel_x``,
     ``wheel_y`` [m] the wheel centre, ``angle`` [rad] the steering angle; ``v_long``,
     ``v_lat`` [m/s] the wheel-frame velocity and ``circumferential_speed`` [m/s] the wheel's,
-    where the slip is taken; ``derivatives`` :func:`slip_derivatives`. Returns the entries
-    (fx fx, fy fy, mz mz, fx fy, fx mz, fy mz) [N^2, N^2, N^2 m^2, N^2, N^2 m, N^2 m].
+    where the slip is taken; ``derivatives`` :func:`slip_derivatives`; ``ops`` :data:`FLOATS`
+    for one cycle, :data:`ARRAYS` for a block. Returns the entries (fx fx, fy fy, mz mz, fx fy,
+    fx mz, fy mz) [N^2, N^2, N^2 m^2, N^2, N^2 m, N^2 m].
     """
     cxx, cyy, crr, cxy, cxr, cyr = velocity
-    c, s = np.cos(angle), np.sin(angle)
+    c, s = ops.cos(angle), ops.sin(angle)
     # d(v_long, v_lat) / d(vx, vy, r): the rigid-body map, then the rotation by the angle.
     lx, ly, lr = c, s, s * wheel_x - c * wheel_y
     tx, ty, tr = -s, c, c * wheel_x + s * wheel_y
@@ -203,16 +235,16 @@ def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float,
     p_lt = p_lt - v_lat * v_long * steering
     # The slip ratio (vc - v_long) / max(|v_long|, |vc|) in v_long (it has no v_lat), zero
     # where it is clipped at +-1; the slip angle atan2(-v_lat, |v_long|).
-    speed_long, vc = np.abs(v_long), np.abs(circumferential_speed)
-    denominator = np.maximum(speed_long, vc)
-    safe = np.where(denominator > 0.0, denominator, 1.0)
+    speed_long, vc = ops.abs(v_long), ops.abs(circumferential_speed)
+    denominator = ops.maximum(speed_long, vc)
+    safe = ops.where(denominator > 0.0, denominator, 1.0)
     ratio = (circumferential_speed - v_long) / safe
-    k_sl = np.where(speed_long >= vc, -np.sign(v_long) * circumferential_speed / (safe * safe),
-                    -1.0 / safe)
-    k_sl = np.where((np.abs(ratio) < 1.0) & (denominator > 0.0), k_sl, 0.0)
+    k_sl = ops.where(speed_long >= vc,
+                     -ops.sign(v_long) * circumferential_speed / (safe * safe), -1.0 / safe)
+    k_sl = ops.where((ops.abs(ratio) < 1.0) & (denominator > 0.0), k_sl, 0.0)
     square = v_long * v_long + v_lat * v_lat
-    square = np.where(square > 0.0, square, 1.0)
-    k_al = np.sign(v_long) * v_lat / square
+    square = ops.where(square > 0.0, square, 1.0)
+    k_al = ops.sign(v_long) * v_lat / square
     k_at = -speed_long / square
     # S = K P K^T of (slip ratio, slip angle).
     s_ss = k_sl * k_sl * p_ll

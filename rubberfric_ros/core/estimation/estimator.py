@@ -53,8 +53,9 @@ from typing import Optional
 
 import numpy as np
 
-from rubberfric_ros.core.estimation.covariance import (extrapolation_covariance,
-                                                       slip_derivatives, wrench_covariance,
+from rubberfric_ros.core.estimation.covariance import (ARRAYS, extrapolation_covariance,
+                                                       FLOATS, slip_derivatives,
+                                                       wrench_covariance,
                                                        wrench_covariance_block,
                                                        WrenchCovariance)
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
@@ -528,6 +529,7 @@ _SENSITIVITY_VALUES = attrgetter('fx_mu', 'fy_mu', 'mz_mu', 'fx_fz', 'fy_fz', 'm
 # among WrenchCovariance's fields.
 _EXTRAPOLATED_ENTRIES = ('fx_fx', 'fy_fy', 'mz_mz', 'fx_fy', 'fx_mz', 'fy_mz')
 _EXTRAPOLATED_INDICES = tuple(_COVARIANCE_FIELD_NAMES.index(n) for n in _EXTRAPOLATED_ENTRIES)
+_COVARIANCE_VALUES = attrgetter(*_COVARIANCE_FIELD_NAMES)
 _NO_VELOCITY_COVARIANCE = (0.0,) * 6
 
 
@@ -995,10 +997,12 @@ class TireEstimator:
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
             added = self._extrapolation_added(
-                wrench_at, velocity.extrapolation, turn, angle, corrected, wheel_speed,
-                model_ratio, model_angle)
-            cov = replace(cov, **{name: float(getattr(cov, name) + value)
-                                  for name, value in zip(_EXTRAPOLATED_ENTRIES, added)})
+                wrench_at, (fx, fy, mz), velocity.extrapolation, turn, angle, corrected,
+                wheel_speed, model_ratio, model_angle, FLOATS)
+            entries = list(_COVARIANCE_VALUES(cov))
+            for index, value in zip(_EXTRAPOLATED_INDICES, added):
+                entries[index] += value
+            cov = _built(WrenchCovariance, _COVARIANCE_FIELD_NAMES, entries)
         stds = (math.sqrt(cov.fx_fx), math.sqrt(cov.fy_fy), math.sqrt(cov.mz_mz))
         # Every field known: built directly (this is the 1 kHz path).
         fields_ = _built(FrictionFields, FRICTION_FIELD_NAMES, (
@@ -1015,23 +1019,24 @@ class TireEstimator:
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
 
-    def _extrapolation_added(self, wrench, velocity, steering, angle, corrected, wheel_speed,
-                             model_ratio, model_angle) -> tuple:
+    def _extrapolation_added(self, wrench, base, velocity, steering, angle, corrected,
+                             wheel_speed, model_ratio, model_angle, ops) -> tuple:
         """
         Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
 
-        ``wrench(ratio, angle)`` the model's (Fx, Fy, Mz) at this cycle's load and friction;
-        ``velocity`` the body velocity's packed covariance (None: zeros), ``steering`` the
-        angle's variance [rad^2]; ``corrected`` the wheel-frame velocity the model's slip is
-        taken at [m/s]: floats for one cycle, arrays for a block (:meth:`cycle_block`), the one
-        place both paths compute it (:func:`~.covariance.extrapolation_covariance`).
+        ``wrench(ratio, angle)`` the model's (Fx, Fy, Mz) at this cycle's load and friction,
+        ``base`` its value at the cycle's slip; ``velocity`` the body velocity's packed
+        covariance (None: zeros), ``steering`` the angle's variance [rad^2]; ``corrected`` the
+        wheel-frame velocity the model's slip is taken at [m/s]: floats for one cycle (``ops``
+        FLOATS), arrays for a block (ARRAYS, :meth:`cycle_block`), the one place both paths
+        compute it (:func:`~.covariance.extrapolation_covariance`).
         """
         c = self._config
-        derivatives = slip_derivatives(wrench, model_ratio, model_angle)
+        derivatives = slip_derivatives(wrench, model_ratio, model_angle, base, ops)
         return extrapolation_covariance(
             _NO_VELOCITY_COVARIANCE if velocity is None else velocity, steering, c.wheel_x,
             c.wheel_y, angle, corrected[0], corrected[1], wheel_speed * c.effective_radius,
-            derivatives)
+            derivatives, ops)
 
     def saturation_friction(self, level, mu_hysteresis, sliding_friction):
         """
@@ -1177,7 +1182,7 @@ class TireEstimator:
             cov = self._block_extrapolation(cov, extrapolated, velocities, steerings, fz, length,
                                             mu_slide, angle, v_long, v_lat, wheel, model_ratio,
                                             model_angle, bx if self._offset.enabled else None,
-                                            by if self._offset.enabled else None)
+                                            by if self._offset.enabled else None, (fx, fy, mz))
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1221,7 +1226,8 @@ class TireEstimator:
         return out
 
     def _block_extrapolation(self, cov, rows, velocities, steerings, fz, length, mu_slide, angle,
-                             v_long, v_lat, wheel, model_ratio, model_angle, bx, by) -> tuple:
+                             v_long, v_lat, wheel, model_ratio, model_angle, bx, by,
+                             wrench) -> tuple:
         """Return the block's covariance entries with the extrapolated cycles' ``rows`` added."""
         c = self._config
         at = np.array(rows)
@@ -1237,8 +1243,9 @@ class TireEstimator:
             return combined_slip_block(self._material, fz_, length_, c.contact_width,
                                        c.tread_thickness, ratio, angle_, mu_,
                                        c.pressure_exponent, c.camber, c.effective_radius)[:3]
-        added = self._extrapolation_added(wrench_at, tuple(velocity), turn, angle[at], corrected,
-                                          wheel[at], model_ratio[at], model_angle[at])
+        added = self._extrapolation_added(
+            wrench_at, tuple(w[at] for w in wrench), tuple(velocity), turn, angle[at],
+            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS)
         cov = list(cov)
         for index, value in zip(_EXTRAPOLATED_INDICES, added):
             entry = np.array(cov[index], dtype=float)
