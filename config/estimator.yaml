@@ -59,7 +59,7 @@
     min_speed: 0.5
     # period of the /diagnostics message [s]; range [0.05, 60]
     diagnostics_period: 1.0
-    # longest a wheel-speed cycle waits, in input stamps, for a vehicle_velocity / steering sample at or after its stamp to interpolate between; then it extrapolates; 0 = no wait [s]; range [0, 1]
+    # longest a wheel-speed cycle waits, in input stamps, for a vehicle_velocity / steering sample at or after its stamp to interpolate between; then it extrapolates, adding the extrapolation's measured variance to the wrench covariance; 0 = no wait [s]; range [0, 1]
     sync_wait: 0.03
     # --- wheel
     # wheel centre x in base_link (+ forward) [m]; range [-20, 20]
