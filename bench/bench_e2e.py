@@ -36,7 +36,11 @@ Phases (``--phase``, default both, one after the other, each with a relay of its
   goal CPU per message <= 1.3 x the relay's;
 - ``four``: one node with ``tires: [fl, fr, rl, rr]`` (front wheels steer), reliable inputs
   (depth 200), ``--four-seconds`` (60); goals CPU per message <= 2 x the relay's, 0 lost, p99
-  latency (the worst tire's) <= 2 x the relay's, end to end and from the complete inputs.
+  latency (the worst tire's) <= 2 x the relay's, end to end and from the complete inputs, and
+  (issue 21) p99 from the complete inputs <= 2 ms while the node waits for the velocity sample
+  after the stamp (the default ``sync_wait``); with ``--estimator-param sync_wait:=0.0`` a
+  cycle's inputs are complete when its wheel speed is, and the goal is the p99 from the
+  wheel-speed message <= 2 x the relay's.
 
 Discovery stays on this machine (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST) in a domain of its own
 (``RUBBERFRIC_BENCH_DOMAIN``, default 61). Run from the repository root:
@@ -76,6 +80,9 @@ TIRES = ('fl', 'fr', 'rl', 'rr')
 COLLECT_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 RELIABLE_INPUT_QOS = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
 GOALS = {'one': {'cpu': 1.3}, 'four': {'cpu': 2.0, 'p99': 2.0, 'p99_ready': 2.0, 'lost': 0}}
+# Issue 21: the p99 latency [ms] from the moment a cycle's inputs are complete, while it waits
+# for the velocity sample after its stamp (an absolute figure, as the issue states it).
+READY_P99_MS = 2.0
 
 
 def input_qos(name: str) -> QoSProfile:
@@ -420,6 +427,12 @@ def report(result: dict) -> bool:
         ok = ratios[key] <= goal
         met &= ok
         print(f'  goal {key} <= {goal:g}: {ratios[key]:.2f} {"met" if ok else "NOT met"}')
+    if phase == 'four' and result['wait_p99'] > 0.0:
+        worst = max(s['p99_ready'] for s in result['tires'].values())
+        ok = worst <= READY_P99_MS
+        met &= ok
+        print(f'  goal p99 from complete inputs <= {READY_P99_MS:g} ms: {worst:.2f} ms '
+              f'{"met" if ok else "NOT met"}')
     print()
     return met
 

@@ -28,6 +28,17 @@ show what the packing saves. A last row runs the four-tire node with the optiona
 (``display.markers``): what they add to a cycle, and what one display tick (the four tires'
 MarkerArrays, built and published) costs, as a share of a core at ``display.rate`` (10 Hz).
 
+A second table (issue 21) is the node's own latency, without the executor and DDS, for four
+tires in one node against a pass-through relay's callback timed the same way in the same run
+(it copies the stamp into a FrictionEstimate and publishes it): with the default ``sync_wait``
+a cycle's inputs are complete when the velocity sample after its stamp arrives, and the step
+that brings it publishes every cycle it completes (about ten per tire), so the time of those
+steps is the latency from the complete inputs to the last of them going out (p99, goal 2 ms);
+with ``sync_wait: 0`` every step publishes its own four cycles, so the time of every step is
+the latency from the wheel-speed message (p99, goal 2 x the relay's). End to end through DDS:
+``bench_e2e.py``, which on a loaded machine mostly measures the middleware's and the
+collector's backlog.
+
 Discovery stays on this machine (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST) in a domain of its own
 (``RUBBERFRIC_BENCH_DOMAIN``, default 61). Run from the repository root:
 ``python bench/bench_node.py [--calls N]``. The cycles still waiting at the end are completed
@@ -94,8 +105,14 @@ def messages(count: int):
     return out
 
 
-def time_node(parameters: dict, inputs, pack: bool, ticks: list | None = None) -> np.ndarray:
-    """Return the time [s] of each wheel-speed callback of a fresh node (display ticks too)."""
+def time_node(parameters: dict, inputs, pack: bool, ticks: list | None = None,
+              cpu: list | None = None) -> np.ndarray:
+    """
+    Return the time [s] of each wheel-speed callback of a fresh node (display ticks too).
+
+    ``cpu`` collects each step's CPU time of this thread [s] (what the step costs without the
+    time other processes take the core away: the latency on a core of its own).
+    """
     import rclpy
     from rclpy.parameter import Parameter
     from rubberfric_ros.node import conversions, estimator_node
@@ -111,17 +128,19 @@ def time_node(parameters: dict, inputs, pack: bool, ticks: list | None = None) -
     finally:
         estimator_node.CycleSerializer.create = create
     callbacks = {s.topic_name.rsplit('/', 1)[-1]: s.callback for s in node.subscriptions}
-    timer = time.perf_counter
+    timer, own = time.perf_counter, time.thread_time
     times = np.empty(len(inputs))
     try:
         for k, (velocity, steering, wheel) in enumerate(inputs):
-            start = timer()
+            start, start_cpu = timer(), own()
             if velocity is not None:
                 callbacks['vehicle_velocity'](velocity)
                 if 'steering' in callbacks:
                     callbacks['steering'](steering)
             callbacks['wheel_speed'](wheel)
             times[k] = timer() - start
+            if cpu is not None:
+                cpu.append(own() - start_cpu)
             if ticks is not None and k % 100 == 99:
                 begin = timer()
                 node.publish_display()
@@ -131,6 +150,69 @@ def time_node(parameters: dict, inputs, pack: bool, ticks: list | None = None) -
         node.destroy_node()
         context.try_shutdown()
     return times
+
+
+def time_relay(inputs, cpu: list | None = None) -> np.ndarray:
+    """Return the time [s] of a pass-through relay's callback per message (``cpu``: as above)."""
+    import rclpy
+    from rubberfric_msgs.msg import FrictionEstimate
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node('relay', namespace='/bench_node_relay', context=context)
+    publisher = node.create_publisher(FrictionEstimate, 'friction', 1000)
+    out = FrictionEstimate()
+
+    def relay(msg):
+        out.header = msg.header
+        publisher.publish(out)
+    timer, own = time.perf_counter, time.thread_time
+    times = np.empty(len(inputs))
+    try:
+        for k, (_, _, wheel) in enumerate(inputs):
+            start, start_cpu = timer(), own()
+            relay(wheel)
+            times[k] = timer() - start
+            if cpu is not None:
+                cpu.append(own() - start_cpu)
+    finally:
+        node.destroy_node()
+        context.try_shutdown()
+    return times
+
+
+def latency_table(inputs) -> None:
+    """Print the node's own latency against the relay's callback (module docstring)."""
+    four = four_tire_parameters()
+    with_velocity = np.array([velocity is not None for velocity, _, _ in inputs])
+    time_relay(inputs[:300])                             # warm-up
+    time_node(four, inputs[:300], True)
+    cpu: dict = {'relay': [], 'waiting': [], 'at_once': []}
+    wall = {'relay': time_relay(inputs, cpu['relay']),
+            'waiting': time_node(four, inputs, True, cpu=cpu['waiting']),
+            'at_once': time_node(dict(four, sync_wait=0.0), inputs, True, cpu=cpu['at_once'])}
+    wall = {k: v * 1e3 for k, v in wall.items()}
+    cpu = {k: np.array(v) * 1e3 for k, v in cpu.items()}
+    for key in ('waiting',):
+        wall[key], cpu[key] = wall[key][with_velocity], cpu[key][with_velocity]
+    print('| four tires, one node | steps timed | median [ms] | p99 [ms] | max [ms] '
+          '| CPU time: median / p99 [ms] | goal |')
+    print('|---|---|---|---|---|---|---|')
+    rows = (('waiting', 'default sync_wait: from the complete inputs (the velocity sample) to '
+                        'the last cycle it completes', 'p99 <= 2 ms'),
+            ('at_once', 'sync_wait 0: from the wheel-speed message to its four cycles',
+             "p99 <= 2 x the relay's"),
+            ('relay', 'pass-through relay callback (baseline)', ''))
+    p99 = {}
+    for key, label, goal in rows:
+        w, c = wall[key], cpu[key]
+        p99[key] = (float(np.percentile(w, 99)), float(np.percentile(c, 99)))
+        print(f'| {label} | {w.size} | {np.median(w):.3f} | {p99[key][0]:.3f} | {w.max():.3f} '
+              f'| {np.median(c):.3f} / {p99[key][1]:.3f} | {goal} |')
+    print()
+    print(f'p99 from the complete inputs {p99["waiting"][0]:.3f} ms ({p99["waiting"][1]:.3f} ms '
+          f'of CPU; goal 2 ms); with sync_wait 0 p99 {p99["at_once"][0]:.3f} ms '
+          f'({p99["at_once"][1]:.3f} ms of CPU), the relay callback\'s {p99["relay"][0]:.3f} ms; '
+          f'load average {os.getloadavg()[0]:.2f}')
 
 
 def time_core(parameters: dict, inputs) -> np.ndarray:
@@ -163,8 +245,13 @@ def main() -> int:
     """Print the table: per case, core alone, the node, the node without packed CDR."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument('--calls', type=int, default=5000)
+    parser.add_argument('--latency-only', action='store_true',
+                        help='print only the latency table (issue 21)')
     args = parser.parse_args()
     inputs = messages(args.calls)
+    if args.latency_only:
+        latency_table(inputs)
+        return 0
     print(f'{args.calls} wheel-speed messages per row (velocity and steering before every tenth), '
           f'speeds 15-25 m/s, slip -0.1..0.1; times of single steps, one by one')
     print()
@@ -193,6 +280,8 @@ def main() -> int:
     print()
     print(f'display tick (four MarkerArrays built and published): median {tick:.0f} us over '
           f'{len(ticks)} ticks = {tick * 10.0 / 1e4:.2f} % of a core at 10 Hz')
+    print()
+    latency_table(inputs)
     return 0
 
 

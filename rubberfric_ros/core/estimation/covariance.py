@@ -158,7 +158,7 @@ class _Floats:
     def where(condition, a, b):
         return a if condition else b
 
-    abs = staticmethod(abs)
+    magnitude = staticmethod(abs)
     cos = staticmethod(math.cos)
     sin = staticmethod(math.sin)
     maximum = staticmethod(max)
@@ -172,7 +172,7 @@ class _Arrays:
     """The same element by element on the arrays of a block."""
 
     where = staticmethod(np.where)
-    abs = staticmethod(np.abs)
+    magnitude = staticmethod(np.abs)
     cos = staticmethod(np.cos)
     sin = staticmethod(np.sin)
     maximum = staticmethod(np.maximum)
@@ -235,13 +235,13 @@ def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float,
     p_lt = p_lt - v_lat * v_long * steering
     # The slip ratio (vc - v_long) / max(|v_long|, |vc|) in v_long (it has no v_lat), zero
     # where it is clipped at +-1; the slip angle atan2(-v_lat, |v_long|).
-    speed_long, vc = ops.abs(v_long), ops.abs(circumferential_speed)
+    speed_long, vc = ops.magnitude(v_long), ops.magnitude(circumferential_speed)
     denominator = ops.maximum(speed_long, vc)
     safe = ops.where(denominator > 0.0, denominator, 1.0)
     ratio = (circumferential_speed - v_long) / safe
     k_sl = ops.where(speed_long >= vc,
                      -ops.sign(v_long) * circumferential_speed / (safe * safe), -1.0 / safe)
-    k_sl = ops.where((ops.abs(ratio) < 1.0) & (denominator > 0.0), k_sl, 0.0)
+    k_sl = ops.where((ops.magnitude(ratio) < 1.0) & (denominator > 0.0), k_sl, 0.0)
     square = v_long * v_long + v_lat * v_lat
     square = ops.where(square > 0.0, square, 1.0)
     k_al = ops.sign(v_long) * v_lat / square

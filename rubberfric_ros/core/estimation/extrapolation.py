@@ -17,13 +17,14 @@ How far an input extrapolated past its last sample may be from the one interpola
 
 A cycle evaluated without waiting for the input sample after its stamp (``sync_wait`` 0, or a
 wait that ran out) uses the last sample ``v_k`` moved along the last slope
-``s_k = (v_k - v_(k-1)) / T_k``: ``v_k + h s_k`` at ``h`` past ``t_k``. Had it waited, it would have
-interpolated towards the next sample, ``v_k + h s_(k+1)``. The two differ by ``h q`` with the slope
-change ``q = s_(k+1) - s_k``, so the variance of what extrapolating adds is ``h^2 E[q q^T]``. The
-slope change is measured each time a sample arrives (the residual of the last extrapolation by
-one interval, divided by that interval): :class:`SlopeMoments` keeps a running mean of
-``q q^T`` over the last :data:`MEMORY` samples, and of ``s s^T`` for a sample held without a slope
-(no usable previous one: the interpolation would move along a slope not known, ``h^2 E[s s^T]``).
+``s_k = (v_k - v_(k-1)) / T_k``: ``v_k + h s_k`` at ``h`` past ``t_k``. Had it waited, it would
+have interpolated towards the next sample, ``v_k + h s_(k+1)``. The two differ by ``h q`` with the
+slope change ``q = s_(k+1) - s_k``, so the variance of what extrapolating adds is
+``h^2 E[q q^T]``. The slope change is measured each time a sample arrives (the residual of the
+last extrapolation by one interval, divided by that interval): :class:`SlopeMoments` keeps a
+running mean of ``q q^T`` over the last :data:`MEMORY` samples, and of ``s s^T`` for a sample
+held without a slope (no usable previous one: the interpolation would move along a slope not
+known, ``h^2 E[s s^T]``).
 Beyond one interval the extrapolation stops moving (it is capped there) while the interpolation
 would go on along ``s_(k+1)``: ``(h - T)^2 E[s s^T]`` is added (the cross term of q and s is left
 out). Noise in the samples is in q as it is in the interpolation's difference: measured, no floor.

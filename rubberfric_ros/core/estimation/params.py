@@ -107,7 +107,7 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'inputs'),
     _f('sync_wait', 0.03, 0.0, 1.0, 'longest a wheel-speed cycle waits, in input stamps, for a '
        'vehicle_velocity / steering sample at or after its stamp to interpolate between; then '
-       'it extrapolates, adding the extrapolation\'s measured variance to the wrench '
+       "it extrapolates, adding the extrapolation's measured variance to the wrench "
        'covariance; 0 = no wait [s]', 'inputs'),
     # Wheel geometry.
     _f('wheel_x', 0.0, -20.0, 20.0, 'wheel centre x in base_link (+ forward) [m]', 'wheel'),
