@@ -161,15 +161,16 @@ def test_the_added_covariance_is_symmetric_positive_semidefinite(
     assert np.linalg.eigvalsh(matrix / scale).min() >= -1e-9
 
 
-def test_a_block_adds_what_cycle_by_cycle_adds():
-    config = AT_ONCE.with_parameters({'steering_joint': 's'})
+@pytest.mark.parametrize('relaxation', [0.0, 0.4])
+def test_a_block_adds_what_cycle_by_cycle_adds(relaxation):
+    config = AT_ONCE.with_parameters({'steering_joint': 's', 'relaxation_length': relaxation})
     velocity = (1e-4, 4e-5, 1e-6, 1e-5, -2e-6, 3e-6)
     stamps = [0.001 * k for k in range(40)]
     wheels = [(20.0 + 0.02 * k) * (1.0 + 0.002 * k) / RADIUS for k in range(40)]
     velocities = [VelocitySample(t, 20.0 + 0.02 * k, 0.1 * k / 40, 0.05, '', math.nan, math.nan,
-                                 velocity if k % 3 else None)
+                                 velocity if k % 3 else None, 0.001 * (1 + k % 5))
                   for k, t in enumerate(stamps)]
-    steerings = [SteeringSample(t, 0.02, '', 1e-6 if k % 2 else 0.0)
+    steerings = [SteeringSample(t, 0.02, '', 1e-6 if k % 2 else 0.0, 0.003 * (k % 2))
                  for k, t in enumerate(stamps)]
     block = TireEstimator(config).cycle_block(stamps, wheels, velocities, steerings)
     single = TireEstimator(config)
@@ -189,3 +190,41 @@ def test_a_block_adds_what_cycle_by_cycle_adds():
             assert a.covariance.fy_fy > b.covariance.fy_fy
         else:
             np.testing.assert_array_equal(a.covariance.matrix(), b.covariance.matrix())
+
+
+def test_with_transient_slip_the_added_variance_follows_the_relaxed_slip():
+    # A quadratic keeps the slope change the same from interval to interval, so the relaxed
+    # slip's velocity error is exactly H' q (first order): the added variance must match the
+    # squared force change of the relaxed model between the two channels at every extrapolated
+    # cycle, within 10 %: the relaxed slip mixes the errors of the last sigma / V = 20 ms at
+    # the slip sensitivities of their own cycles, for which the current cycle's stand in (the
+    # speed moves by 0.3 m/s in 20 ms here). Without relaxation the same comparison is 1 %.
+    # From 0.1 s on: the first interval is held (no slope yet, its error h s, not h q), and
+    # the relaxed slip forgets it by exp(-V t / sigma), 0.7 % at 0.1 s.
+    config = AT_ONCE.with_parameters({'relaxation_length': 0.4, 'mu_source': 'parameter',
+                                      'load_source': 'parameter'})
+    at_once = TireChannel(config)
+    at_stamp = TireChannel(config.with_parameters({'sync_wait': 0.03}))
+    c_x, c_y, c_r = 40.0, -20.0, 2.0
+    once, there = {}, {}
+    for k in range(100):                       # wheel speed at 500 Hz, velocity at 100 Hz
+        t = 0.002 * k
+        if k % 5 == 0:
+            sample = VelocitySample(t, quadratic(t, 20.0, 0.5, c_x), quadratic(t, 0.4, 0.3, c_y),
+                                    quadratic(t, 0.05, 0.02, c_r))
+            for channel, out in ((at_once, once), (at_stamp, there)):
+                out.update((c.result.stamp, c.result) for c in channel.velocity(sample))
+        for channel, out in ((at_once, once), (at_stamp, there)):
+            out.update((c.result.stamp, c.result)
+                       for c in channel.wheel_speed('x', t, 20.0 * 1.04 / RADIUS))
+    checked = 0
+    for stamp, a in once.items():
+        b = there.get(stamp)
+        if stamp < 0.1 or b is None or round(stamp / 0.002) % 5 == 0:
+            continue
+        assert a.status == b.status == Status.OK
+        dfx, dfy = a.wrench.fx - b.wrench.fx, a.wrench.fy - b.wrench.fy
+        assert a.covariance.fx_fx - b.covariance.fx_fx == pytest.approx(dfx * dfx, rel=0.1)
+        assert a.covariance.fy_fy - b.covariance.fy_fy == pytest.approx(dfy * dfy, rel=0.1)
+        checked += 1
+    assert checked >= 30

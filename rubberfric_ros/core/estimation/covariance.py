@@ -60,6 +60,8 @@ AXES = ('fx', 'fy', 'fz', 'mz')
 # Step of the differences of the wrench in the slip ratio [-] and angle [rad]: the brush
 # model's breakaway is solved to round-off, far below what this step resolves.
 SLIP_STEP = 1e-6
+# A speed [m/s] below which the slip's derivatives are taken as zero (0/0 there).
+_STILL = 1e-6
 # The slip angle's domain, as the estimator keeps it [rad].
 _MAX_SLIP_ANGLE = 0.5 * math.pi - 1e-9
 
@@ -235,15 +237,17 @@ def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float,
     p_lt = p_lt - v_lat * v_long * steering
     # The slip ratio (vc - v_long) / max(|v_long|, |vc|) in v_long (it has no v_lat), zero
     # where it is clipped at +-1; the slip angle atan2(-v_lat, |v_long|).
+    # Below _STILL the slip is not defined (the estimator stops at min_speed long before).
     speed_long, vc = ops.magnitude(v_long), ops.magnitude(circumferential_speed)
     denominator = ops.maximum(speed_long, vc)
-    safe = ops.where(denominator > 0.0, denominator, 1.0)
+    moving = denominator > _STILL
+    safe = ops.where(moving, denominator, 1.0)
     ratio = (circumferential_speed - v_long) / safe
     k_sl = ops.where(speed_long >= vc,
                      -ops.sign(v_long) * circumferential_speed / (safe * safe), -1.0 / safe)
-    k_sl = ops.where((ops.magnitude(ratio) < 1.0) & (denominator > 0.0), k_sl, 0.0)
+    k_sl = ops.where((ops.magnitude(ratio) < 1.0) & moving, k_sl, 0.0)
     square = v_long * v_long + v_lat * v_lat
-    square = ops.where(square > 0.0, square, 1.0)
+    square = ops.where(square > _STILL * _STILL, square, 1.0)
     k_al = ops.sign(v_long) * v_lat / square
     k_at = -speed_long / square
     # S = K P K^T of (slip ratio, slip angle).

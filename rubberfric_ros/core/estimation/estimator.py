@@ -399,6 +399,7 @@ class VelocitySample:
     ``extrapolation`` is set on a sample extrapolated (or held) to a cycle's stamp rather than
     measured or interpolated there: the covariance that adds, packed (vx vx, vy vy, r r
     [m^2/s^2, m^2/s^2, rad^2/s^2], vx vy, vx r, vy r; :mod:`.extrapolation`); None: none.
+    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not).
     """
 
     stamp: float
@@ -409,6 +410,7 @@ class VelocitySample:
     ax: float = math.nan
     ay: float = math.nan
     extrapolation: Optional[tuple] = None
+    horizon: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -416,13 +418,15 @@ class SteeringSample:
     """
     Road-wheel angle [rad, + left] at ``stamp`` [s]; ``reason`` as in VelocitySample.
 
-    ``extrapolation`` [rad^2] the variance an extrapolation to a cycle's stamp adds (0.0: none).
+    ``extrapolation`` [rad^2] the variance an extrapolation to a cycle's stamp adds (0.0: none),
+    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not).
     """
 
     stamp: float
     angle: float
     reason: str = ''
     extrapolation: float = 0.0
+    horizon: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -482,19 +486,43 @@ def _built(cls, names: tuple, values) -> object:
 
 
 def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ratio: float,
-                     slip_angle: float, sigma: float) -> tuple[float, float, float]:
+                     slip_angle: float, sigma: float, velocity_horizon: float = 0.0,
+                     steering_horizon: float = 0.0) -> tuple:
     """
-    Return the transient-slip state (stamp, relaxed ratio, relaxed angle) after one cycle (I3).
+    Return the transient-slip state after one cycle (I3).
 
+    (stamp, relaxed ratio, relaxed angle, relaxed velocity horizon, relaxed steering horizon):
     ``state`` the previous one (None: none); ``speed`` [m/s] the wheel-centre speed,
-    ``sigma`` [m] the relaxation length. Restarts at the steady state after a gap.
+    ``sigma`` [m] the relaxation length. Restarts at the steady state after a gap. The
+    horizons [s] are how far this cycle's velocity and steering angle were extrapolated (0: not
+    at all); relaxed like the slip, they say how far the relaxed slip's inputs were: an error
+    h q of the kinematic slip's velocity, q one slope change, leaves H' q in the relaxed slip.
     """
     if state is None or not 0.0 < stamp - state[0] <= _MAX_TRANSIENT_GAP:
-        return stamp, slip_ratio, slip_angle
+        return stamp, slip_ratio, slip_angle, velocity_horizon, steering_horizon
     # Exact update of sigma ds'/dt + |V| s' = |V| s for s held over the step.
     k = -math.expm1(-speed * (stamp - state[0]) / sigma)
     return (stamp, state[1] + (slip_ratio - state[1]) * k,
-            state[2] + (slip_angle - state[2]) * k)
+            state[2] + (slip_angle - state[2]) * k,
+            state[3] + (velocity_horizon - state[3]) * k,
+            state[4] + (steering_horizon - state[4]) * k)
+
+
+def _relaxed_shares(ops, horizons, relaxed) -> tuple:
+    """
+    Return the shares (H'/h)^2 of an extrapolation's covariance that reach the relaxed slip.
+
+    ``horizons`` (h of the velocity, of the steering) [s] of this cycle, ``relaxed`` their
+    relaxed values H' (:func:`_relaxation_step`); floats or a block's arrays. The relaxed
+    slip's error is H' q against the kinematic slip's h q: exact while the slope change q stays
+    the same over the relaxation's memory (a quadratic), an upper bound for independent slope
+    changes (the variance of a weighted sum is at most that of the sum of the weights).
+    """
+    out = []
+    for h, relaxed_h in zip(horizons, relaxed):
+        safe = ops.where(h > 0.0, h, 1.0)
+        out.append(ops.where(h > 0.0, (relaxed_h / safe) * (relaxed_h / safe), 0.0))
+    return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -881,14 +909,14 @@ class TireEstimator:
         # The marginal variance of the level: what the shared bias leaves unknown is in it.
         return level, variance
 
-    def _relaxed(self, stamp: float, speed: float, slip_ratio: float,
-                 slip_angle: float) -> tuple[float, float]:
+    def _relaxed(self, stamp: float, speed: float, slip_ratio: float, slip_angle: float,
+                 horizons: tuple = (0.0, 0.0)) -> tuple[float, float]:
         """Return the relaxed (slip ratio, slip angle) of first-order transient slip (I3)."""
         sigma = self._config.relaxation_length
         if sigma <= 0.0:
             return slip_ratio, slip_angle
         self._transient = state = _relaxation_step(self._transient, stamp, speed, slip_ratio,
-                                                   slip_angle, sigma)
+                                                   slip_angle, sigma, *horizons)
         return state[1], state[2]
 
     def cycle(self, stamp: float, wheel_speed: float, velocity: Optional[VelocitySample],
@@ -940,7 +968,12 @@ class TireEstimator:
             # Finite inputs near the float limit (1e308 m/s) overflow: nothing finite to report.
             return self._refuse(stamp, Status.INVALID_INPUT,
                                 'speeds too large: the slip kinematics overflow')
-        model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle)
+        turn = steering.extrapolation if self._needs_steering and steering is not None else 0.0
+        extrapolated = velocity.extrapolation is not None or turn
+        horizons = (velocity.horizon,
+                    steering.horizon if self._needs_steering and steering is not None else 0.0)
+        model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle,
+                                                 horizons)
         if c.load_acceleration_window > 0.0 and math.isfinite(velocity.ax) \
                 and math.isfinite(velocity.ay):
             acceleration = (velocity.ax, velocity.ay)
@@ -991,14 +1024,15 @@ class TireEstimator:
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
         cov = wrench_covariance(d, fz_variance, slide_variance, var_model)
-        turn = steering.extrapolation if self._needs_steering and steering is not None else 0.0
-        if velocity.extrapolation is not None or turn:
+        if extrapolated:
             def wrench_at(ratio, angle_):
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
+            shares = (1.0, 1.0) if c.relaxation_length <= 0.0 else _relaxed_shares(
+                FLOATS, horizons, self._transient[3:5])
             added = self._extrapolation_added(
                 wrench_at, (fx, fy, mz), velocity.extrapolation, turn, angle, corrected,
-                wheel_speed, model_ratio, model_angle, FLOATS)
+                wheel_speed, model_ratio, model_angle, FLOATS, shares)
             entries = list(_COVARIANCE_VALUES(cov))
             for index, value in zip(_EXTRAPOLATED_INDICES, added):
                 entries[index] += value
@@ -1020,7 +1054,7 @@ class TireEstimator:
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
 
     def _extrapolation_added(self, wrench, base, velocity, steering, angle, corrected,
-                             wheel_speed, model_ratio, model_angle, ops) -> tuple:
+                             wheel_speed, model_ratio, model_angle, ops, shares) -> tuple:
         """
         Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
 
@@ -1029,14 +1063,17 @@ class TireEstimator:
         covariance (None: zeros), ``steering`` the angle's variance [rad^2]; ``corrected`` the
         wheel-frame velocity the model's slip is taken at [m/s]: floats for one cycle (``ops``
         FLOATS), arrays for a block (ARRAYS, :meth:`cycle_block`), the one place both paths
-        compute it (:func:`~.covariance.extrapolation_covariance`).
+        compute it (:func:`~.covariance.extrapolation_covariance`). ``shares`` scale the
+        velocity's and the steering's covariance to what reaches the relaxed slip
+        (:func:`_relaxed_shares`).
         """
         c = self._config
         derivatives = slip_derivatives(wrench, model_ratio, model_angle, base, ops)
+        velocity = _NO_VELOCITY_COVARIANCE if velocity is None else velocity
+        velocity = tuple(shares[0] * v for v in velocity)
         return extrapolation_covariance(
-            _NO_VELOCITY_COVARIANCE if velocity is None else velocity, steering, c.wheel_x,
-            c.wheel_y, angle, corrected[0], corrected[1], wheel_speed * c.effective_radius,
-            derivatives, ops)
+            velocity, shares[1] * steering, c.wheel_x, c.wheel_y, angle, corrected[0],
+            corrected[1], wheel_speed * c.effective_radius, derivatives, ops)
 
     def saturation_friction(self, level, mu_hysteresis, sliding_friction):
         """
@@ -1136,14 +1173,23 @@ class TireEstimator:
         model_ratio, model_angle = slip_ratio, slip_angle
         transient = self._transient
         sigma = c.relaxation_length
+        extrapolated = [i for i, (v, s) in enumerate(zip(velocities, steerings))
+                        if v.extrapolation is not None
+                        or (self._needs_steering and s.extrapolation)]
+        relaxed_horizons = None
+        horizons = np.array([(v.horizon, s.horizon if self._needs_steering else 0.0)
+                             for v, s in zip(velocities, steerings)]).T
         if sigma > 0.0:
             # The recurrence is sequential; each step is the per-cycle one (a float scan).
             relaxed = []
-            for row in zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
-                           slip_angle.tolist()):
-                transient = _relaxation_step(transient, *row, sigma)
+            rows = zip(stamps, centre_speed.tolist(), slip_ratio.tolist(), slip_angle.tolist(),
+                       horizons[0].tolist(), horizons[1].tolist())
+            for row in rows:
+                transient = _relaxation_step(transient, *row[:4], sigma, row[4], row[5])
                 relaxed.append(transient[1:])
-            model_ratio, model_angle = np.array(relaxed).T
+            relaxed = np.array(relaxed).T
+            model_ratio, model_angle = relaxed[0], relaxed[1]
+            relaxed_horizons = relaxed[2], relaxed[3]
         if c.load_acceleration_window > 0.0:
             usable = np.isfinite(ax) & np.isfinite(ay)
             accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
@@ -1175,14 +1221,16 @@ class TireEstimator:
                                   c.pressure_exponent)
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
                                       (c.force_model_error * fz) ** 2)
-        extrapolated = [i for i, (v, s) in enumerate(zip(velocities, steerings))
-                        if v.extrapolation is not None
-                        or (self._needs_steering and s.extrapolation)]
         if extrapolated:
+            at = np.array(extrapolated)
+            shares = (1.0, 1.0) if relaxed_horizons is None else _relaxed_shares(
+                ARRAYS, (horizons[0][at], horizons[1][at]),
+                (relaxed_horizons[0][at], relaxed_horizons[1][at]))
             cov = self._block_extrapolation(cov, extrapolated, velocities, steerings, fz, length,
                                             mu_slide, angle, v_long, v_lat, wheel, model_ratio,
                                             model_angle, bx if self._offset.enabled else None,
-                                            by if self._offset.enabled else None, (fx, fy, mz))
+                                            by if self._offset.enabled else None, (fx, fy, mz),
+                                            shares)
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1227,7 +1275,7 @@ class TireEstimator:
 
     def _block_extrapolation(self, cov, rows, velocities, steerings, fz, length, mu_slide, angle,
                              v_long, v_lat, wheel, model_ratio, model_angle, bx, by,
-                             wrench) -> tuple:
+                             wrench, shares) -> tuple:
         """Return the block's covariance entries with the extrapolated cycles' ``rows`` added."""
         c = self._config
         at = np.array(rows)
@@ -1245,7 +1293,7 @@ class TireEstimator:
                                        c.pressure_exponent, c.camber, c.effective_radius)[:3]
         added = self._extrapolation_added(
             wrench_at, tuple(w[at] for w in wrench), tuple(velocity), turn, angle[at],
-            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS)
+            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS, shares)
         cov = list(cov)
         for index, value in zip(_EXTRAPOLATED_INDICES, added):
             entry = np.array(cov[index], dtype=float)

@@ -432,15 +432,17 @@ class TireChannel:
             value, interval = _extrapolate(self._sync.previous(name, before), before, stamp,
                                            max_age)
             if stamp > before.stamp:
+                horizon = stamp - before.stamp
                 value = _with_extrapolation(
-                    value, self._moments[name].covariance(stamp - before.stamp, interval))
+                    value, self._moments[name].covariance(horizon, interval), horizon)
             return value
         if after_ok:
             # A fresh sample just ahead beats a stale one behind (clock jitter, a dropout).
             if after.value.reason:
                 return after.value
+            horizon = after.stamp - stamp
             return _with_extrapolation(after.value,
-                                       self._moments[name].covariance(after.stamp - stamp, 0.0))
+                                       self._moments[name].covariance(horizon, 0.0), horizon)
         if before is not None:
             return before.value
         return None if after is None else after.value
@@ -542,7 +544,7 @@ def _interpolate(before: Sample, after: Sample, stamp: float):
         return _built(VelocitySample, _VELOCITY_NAMES, (
             stamp, _blend(a.vx, b.vx, w, near.vx), _blend(a.vy, b.vy, w, near.vy),
             _blend(a.yaw_rate, b.yaw_rate, w, near.yaw_rate), '',
-            _blend(a.ax, b.ax, w, near.ax), _blend(a.ay, b.ay, w, near.ay), None))
+            _blend(a.ax, b.ax, w, near.ax), _blend(a.ay, b.ay, w, near.ay), None, 0.0))
     return SteeringSample(stamp, _blend(a.angle, b.angle, w, near.angle))
 
 
@@ -571,18 +573,18 @@ def _extrapolate(previous: Optional[Sample], last: Sample, stamp: float,
     return SteeringSample(b.stamp, _blend(b.angle, a.angle, w, b.angle)), interval
 
 
-def _with_extrapolation(value, covariance: Optional[tuple]):
+def _with_extrapolation(value, covariance: Optional[tuple], horizon: float):
     """
-    Return the velocity or steering sample ``value`` carrying ``covariance`` (packed).
+    Return the sample ``value`` carrying ``covariance`` (packed), ``horizon`` [s] past its own.
 
-    None (the moments not known yet, the first samples) leaves the sample as it is.
+    None (the moments not known yet, the first samples) carries the horizon alone (the transient
+    slip's memory of the extrapolation needs it all the same).
     """
-    if covariance is None:
-        return value
     if isinstance(value, VelocitySample):
         return VelocitySample(value.stamp, value.vx, value.vy, value.yaw_rate, value.reason,
-                              value.ax, value.ay, covariance)
-    return SteeringSample(value.stamp, value.angle, value.reason, covariance[0])
+                              value.ax, value.ay, covariance, horizon)
+    return SteeringSample(value.stamp, value.angle, value.reason,
+                          0.0 if covariance is None else covariance[0], horizon)
 
 
 def in_stamp_order(batches: Sequence[list[TireCycle]]) -> list[TireCycle]:
