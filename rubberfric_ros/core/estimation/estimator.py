@@ -58,6 +58,9 @@ from rubberfric_ros.core.estimation.covariance import (ARRAYS, extrapolation_cov
                                                        wrench_covariance,
                                                        wrench_covariance_block,
                                                        WrenchCovariance)
+# Intervals of slope changes before the current one whose share of the transient slip is kept
+# apart (_memory_step): four velocity intervals of 10 ms cover a relaxation memory of 20 ms.
+from rubberfric_ros.core.estimation.extrapolation import LAGS as _LAGS
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
 from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
                                                     GainFilter, load_contact_length, load_slope,
@@ -399,7 +402,8 @@ class VelocitySample:
     ``extrapolation`` is set on a sample extrapolated (or held) to a cycle's stamp rather than
     measured or interpolated there: the covariance that adds, packed (vx vx, vy vy, r r
     [m^2/s^2, m^2/s^2, rad^2/s^2], vx vy, vx r, vy r; :mod:`.extrapolation`); None: none.
-    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not).
+    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not), ``correlation``
+    the correlations of the slope changes it was extrapolated with at lags 1 to 4 [-].
     """
 
     stamp: float
@@ -411,6 +415,7 @@ class VelocitySample:
     ay: float = math.nan
     extrapolation: Optional[tuple] = None
     horizon: float = 0.0
+    correlation: tuple = (1.0,) * _LAGS
 
 
 @dataclass(frozen=True)
@@ -419,7 +424,8 @@ class SteeringSample:
     Road-wheel angle [rad, + left] at ``stamp`` [s]; ``reason`` as in VelocitySample.
 
     ``extrapolation`` [rad^2] the variance an extrapolation to a cycle's stamp adds (0.0: none),
-    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not).
+    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not), ``correlation``
+    as in VelocitySample.
     """
 
     stamp: float
@@ -427,6 +433,7 @@ class SteeringSample:
     reason: str = ''
     extrapolation: float = 0.0
     horizon: float = 0.0
+    correlation: tuple = (1.0,) * _LAGS
 
 
 @dataclass(frozen=True)
@@ -486,43 +493,65 @@ def _built(cls, names: tuple, values) -> object:
 
 
 def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ratio: float,
-                     slip_angle: float, sigma: float, velocity_horizon: float = 0.0,
-                     steering_horizon: float = 0.0) -> tuple:
+                     slip_angle: float, sigma: float, velocity: tuple = (0.0, 0.0),
+                     steering: tuple = (0.0, 0.0)) -> tuple:
     """
     Return the transient-slip state after one cycle (I3).
 
-    (stamp, relaxed ratio, relaxed angle, relaxed velocity horizon, relaxed steering horizon):
-    ``state`` the previous one (None: none); ``speed`` [m/s] the wheel-centre speed,
-    ``sigma`` [m] the relaxation length. Restarts at the steady state after a gap. The
-    horizons [s] are how far this cycle's velocity and steering angle were extrapolated (0: not
-    at all); relaxed like the slip, they say how far the relaxed slip's inputs were: an error
-    h q of the kinematic slip's velocity, q one slope change, leaves H' q in the relaxed slip.
+    (stamp, relaxed ratio, relaxed angle, velocity memory, steering memory): ``state`` the
+    previous one (None: none); ``speed`` [m/s] the wheel-centre speed, ``sigma`` [m] the
+    relaxation length. Restarts at the steady state after a gap. ``velocity`` and ``steering``
+    are (horizon [s], stamp of the sample extrapolated from [s]) of this cycle's inputs (horizon
+    0: not extrapolated); their memories (:func:`_memory_step`) say how much of each
+    interval's extrapolation the relaxed slip holds.
     """
     if state is None or not 0.0 < stamp - state[0] <= _MAX_TRANSIENT_GAP:
-        return stamp, slip_ratio, slip_angle, velocity_horizon, steering_horizon
+        return (stamp, slip_ratio, slip_angle, _memory_step(None, 0.0, *velocity),
+                _memory_step(None, 0.0, *steering))
     # Exact update of sigma ds'/dt + |V| s' = |V| s for s held over the step.
     k = -math.expm1(-speed * (stamp - state[0]) / sigma)
     return (stamp, state[1] + (slip_ratio - state[1]) * k,
-            state[2] + (slip_angle - state[2]) * k,
-            state[3] + (velocity_horizon - state[3]) * k,
-            state[4] + (steering_horizon - state[4]) * k)
+            state[2] + (slip_angle - state[2]) * k, _memory_step(state[3], k, *velocity),
+            _memory_step(state[4], k, *steering))
 
 
-def _relaxed_shares(ops, horizons, relaxed) -> tuple:
+def _memory_step(memory: Optional[tuple], k: float, horizon: float, base: float) -> tuple:
     """
-    Return the shares (H'/h)^2 of an extrapolation's covariance that reach the relaxed slip.
+    Return (base, A_0, ..., A_L): the relaxed weights of the last intervals' slope changes.
 
-    ``horizons`` (h of the velocity, of the steering) [s] of this cycle, ``relaxed`` their
-    relaxed values H' (:func:`_relaxation_step`); floats or a block's arrays. The relaxed
-    slip's error is H' q against the kinematic slip's h q: exact while the slope change q stays
-    the same over the relaxation's memory (a quadratic), an upper bound for independent slope
-    changes (the variance of a weighted sum is at most that of the sum of the weights).
+    An input extrapolated h past its sample at ``base`` [s] is h q off the interpolated one (q
+    that interval's slope change): the relaxed slip, ``s' += (s - s') k``, holds
+    sum_i A_i q_i over the current interval (A_0) and the L = :data:`_LAGS` before it. A new
+    ``base`` starts a new interval; older ones join A_L, as if they had its slope change (exact
+    for a manoeuvre, a slight excess for noise, whose slope changes more than two apart are
+    uncorrelated).
     """
-    out = []
-    for h, relaxed_h in zip(horizons, relaxed):
-        safe = ops.where(h > 0.0, h, 1.0)
-        out.append(ops.where(h > 0.0, (relaxed_h / safe) * (relaxed_h / safe), 0.0))
-    return tuple(out)
+    if memory is None:
+        return (base, horizon) + (0.0,) * _LAGS
+    weights = memory[1:]
+    if base != memory[0]:
+        weights = (0.0,) + weights[:-2] + (weights[-2] + weights[-1],)
+    return (base, weights[0] + (horizon - weights[0]) * k) + tuple(a - a * k
+                                                                    for a in weights[1:])
+
+
+def _relaxed_share(ops, horizon, memory, correlation):
+    """
+    Return the share of an extrapolation's covariance h^2 E[q q^T] that the relaxed slip holds.
+
+    ``memory`` (A_0, ..., A_L) of :func:`_memory_step`, ``correlation`` (rho_1, ..., rho_L) of
+    the slope changes at lags 1 to L (:meth:`~.extrapolation.SlopeMoments.correlations`): the
+    variance of sum_i A_i q_i is (sum_ij A_i A_j rho_|i-j|) E[q q^T], over h^2. Floats or a
+    block's arrays; 0 where nothing was extrapolated.
+    """
+    weight = 0.0
+    for i, a in enumerate(memory):
+        weight = weight + a * a
+        for lag, b in enumerate(memory[i + 1:]):
+            weight = weight + 2.0 * correlation[lag] * a * b
+    weight = ops.maximum(weight, 0.0)
+    safe = ops.where(horizon > 0.0, horizon, 1.0)
+    return ops.where(horizon > 0.0, weight / (safe * safe), 0.0)
 
 
 @dataclass(frozen=True)
@@ -910,13 +939,13 @@ class TireEstimator:
         return level, variance
 
     def _relaxed(self, stamp: float, speed: float, slip_ratio: float, slip_angle: float,
-                 horizons: tuple = (0.0, 0.0)) -> tuple[float, float]:
+                 inputs: tuple = ((0.0, 0.0), (0.0, 0.0))) -> tuple[float, float]:
         """Return the relaxed (slip ratio, slip angle) of first-order transient slip (I3)."""
         sigma = self._config.relaxation_length
         if sigma <= 0.0:
             return slip_ratio, slip_angle
         self._transient = state = _relaxation_step(self._transient, stamp, speed, slip_ratio,
-                                                   slip_angle, sigma, *horizons)
+                                                   slip_angle, sigma, *inputs)
         return state[1], state[2]
 
     def cycle(self, stamp: float, wheel_speed: float, velocity: Optional[VelocitySample],
@@ -970,10 +999,11 @@ class TireEstimator:
                                 'speeds too large: the slip kinematics overflow')
         turn = steering.extrapolation if self._needs_steering and steering is not None else 0.0
         extrapolated = velocity.extrapolation is not None or turn
-        horizons = (velocity.horizon,
-                    steering.horizon if self._needs_steering and steering is not None else 0.0)
+        inputs = ((velocity.horizon, velocity.stamp),
+                  (steering.horizon, steering.stamp) if self._needs_steering
+                  and steering is not None else (0.0, 0.0))
         model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle,
-                                                 horizons)
+                                                 inputs)
         if c.load_acceleration_window > 0.0 and math.isfinite(velocity.ax) \
                 and math.isfinite(velocity.ay):
             acceleration = (velocity.ax, velocity.ay)
@@ -1028,8 +1058,11 @@ class TireEstimator:
             def wrench_at(ratio, angle_):
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
-            shares = (1.0, 1.0) if c.relaxation_length <= 0.0 else _relaxed_shares(
-                FLOATS, horizons, self._transient[3:5])
+            shares = (1.0, 1.0) if c.relaxation_length <= 0.0 else (
+                _relaxed_share(FLOATS, velocity.horizon, self._transient[3][1:],
+                               velocity.correlation),
+                _relaxed_share(FLOATS, inputs[1][0], self._transient[4][1:],
+                               steering.correlation) if turn else 0.0)
             added = self._extrapolation_added(
                 wrench_at, (fx, fy, mz), velocity.extrapolation, turn, angle, corrected,
                 wheel_speed, model_ratio, model_angle, FLOATS, shares)
@@ -1176,20 +1209,21 @@ class TireEstimator:
         extrapolated = [i for i, (v, s) in enumerate(zip(velocities, steerings))
                         if v.extrapolation is not None
                         or (self._needs_steering and s.extrapolation)]
-        relaxed_horizons = None
-        horizons = np.array([(v.horizon, s.horizon if self._needs_steering else 0.0)
-                             for v, s in zip(velocities, steerings)]).T
+        memories = None
         if sigma > 0.0:
             # The recurrence is sequential; each step is the per-cycle one (a float scan).
-            relaxed = []
-            rows = zip(stamps, centre_speed.tolist(), slip_ratio.tolist(), slip_angle.tolist(),
-                       horizons[0].tolist(), horizons[1].tolist())
-            for row in rows:
-                transient = _relaxation_step(transient, *row[:4], sigma, row[4], row[5])
-                relaxed.append(transient[1:])
-            relaxed = np.array(relaxed).T
-            model_ratio, model_angle = relaxed[0], relaxed[1]
-            relaxed_horizons = relaxed[2], relaxed[3]
+            relaxed, memories = [], []
+            steered = self._needs_steering
+            for row in zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
+                           slip_angle.tolist(), velocities, steerings):
+                transient = _relaxation_step(
+                    transient, *row[:4], sigma, (row[4].horizon, row[4].stamp),
+                    (row[5].horizon, row[5].stamp) if steered else (0.0, 0.0))
+                relaxed.append(transient[1:3])
+                memories.append(transient[3][1:] + transient[4][1:])
+            width = _LAGS + 1
+            model_ratio, model_angle = np.array(relaxed).T
+            memories = np.array(memories).T
         if c.load_acceleration_window > 0.0:
             usable = np.isfinite(ax) & np.isfinite(ay)
             accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
@@ -1223,9 +1257,16 @@ class TireEstimator:
                                       (c.force_model_error * fz) ** 2)
         if extrapolated:
             at = np.array(extrapolated)
-            shares = (1.0, 1.0) if relaxed_horizons is None else _relaxed_shares(
-                ARRAYS, (horizons[0][at], horizons[1][at]),
-                (relaxed_horizons[0][at], relaxed_horizons[1][at]))
+            shares = (1.0, 1.0)
+            if memories is not None:
+                rows = np.array([(velocities[i].horizon, *velocities[i].correlation,
+                                  steerings[i].horizon if self._needs_steering else 0.0,
+                                  *(steerings[i].correlation if self._needs_steering
+                                    else (1.0,) * _LAGS)) for i in extrapolated],
+                                dtype=float).T
+                v, t = rows[:_LAGS + 1], rows[_LAGS + 1:]
+                shares = (_relaxed_share(ARRAYS, v[0], memories[:width, at], v[1:]),
+                          _relaxed_share(ARRAYS, t[0], memories[width:, at], t[1:]))
             cov = self._block_extrapolation(cov, extrapolated, velocities, steerings, fz, length,
                                             mu_slide, angle, v_long, v_lat, wheel, model_ratio,
                                             model_angle, bx if self._offset.enabled else None,

@@ -31,6 +31,12 @@ out). Noise in the samples is in q as it is in the interpolation's difference: m
 
 A quadratic ``v = a + b t + c t^2`` sampled every T has ``q = 2 c T`` at every sample, so the
 variance is ``(2 c T h)^2``: the square of the extrapolation's distance from the interpolation.
+
+Consecutive slope changes are correlated: the same for a smooth manoeuvre (correlation 1),
+-2/3 at lag 1, 1/6 at lag 2 and 0 beyond for white sensor noise (q is its second difference).
+A model that averages the inputs of several intervals (the transient slip) needs that: the
+moments keep the correlation of q at lags 1 to :data:`LAGS` (:meth:`SlopeMoments.correlations`,
+the components pooled).
 """
 
 from __future__ import annotations
@@ -38,11 +44,13 @@ from __future__ import annotations
 import math
 from typing import Optional, Sequence
 
-__all__ = ['MEMORY', 'SlopeMoments']
+__all__ = ['MEMORY', 'LAGS', 'SlopeMoments']
 
 # Samples the running means remember (an exponential window after the first MEMORY): 0.5 s of a
 # 100 Hz velocity, long enough for a stable mean, short enough to follow a manoeuvre.
 MEMORY = 50
+# Lags of the slope changes' correlation kept.
+LAGS = 4
 
 
 def _packed_outer(values: Sequence[float]) -> tuple:
@@ -73,11 +81,17 @@ class SlopeMoments:
         self.changes = 0
         self.slope_moment: Optional[tuple] = None
         self.change_moment: Optional[tuple] = None
+        # Running means of q_k . q_(k-1), q_k . q_(k-2) and q_k . q_k (the components pooled).
+        self._recent: list = []
+        self._lag_counts = [0] * LAGS
+        self._lags = [0.0] * LAGS
+        self._power = 0.0
 
     def restart(self) -> None:
         """Forget the last sample and slope (a new timeline); the moments are kept."""
         self._last = None
         self._slope = None
+        self._recent = []
 
     def add(self, stamp: float, values: Sequence[float], max_gap: float) -> None:
         """
@@ -94,6 +108,7 @@ class SlopeMoments:
         self._last = (stamp, tuple(values))
         if last is None or not 0.0 < stamp - last[0] <= max_gap:
             self._slope = None
+            self._recent = []
             return
         interval = stamp - last[0]
         slope = tuple((v - u) / interval for v, u in zip(values, last[1]))
@@ -105,6 +120,26 @@ class SlopeMoments:
         change = tuple(s - p for s, p in zip(slope, previous))
         self.changes += 1
         self.change_moment = self._mean(self.change_moment, self.changes, _packed_outer(change))
+        w = 1.0 / min(self.changes, self.memory)
+        self._power += w * (sum(c * c for c in change) - self._power)
+        for lag, earlier in enumerate(reversed(self._recent)):
+            self._lag_counts[lag] += 1
+            product = sum(c * e for c, e in zip(change, earlier))
+            self._lags[lag] += (product - self._lags[lag]) / min(self._lag_counts[lag],
+                                                                 self.memory)
+        self._recent = (self._recent + [change])[-LAGS:]
+
+    def correlations(self) -> tuple:
+        """
+        Return the correlations of q at lags 1 to :data:`LAGS` [-], each in [-1, 1].
+
+        1.0 (the same slope change throughout: the larger variance for an average of
+        extrapolations) while fewer than two lagged pairs were seen.
+        """
+        if self._power <= 0.0:
+            return (1.0,) * LAGS
+        return tuple(max(-1.0, min(1.0, lag / self._power)) if count >= 2 else 1.0
+                     for lag, count in zip(self._lags, self._lag_counts))
 
     def _mean(self, mean: Optional[tuple], count: int, value: tuple) -> tuple:
         if mean is None:

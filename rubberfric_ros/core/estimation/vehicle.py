@@ -433,16 +433,18 @@ class TireChannel:
                                            max_age)
             if stamp > before.stamp:
                 horizon = stamp - before.stamp
-                value = _with_extrapolation(
-                    value, self._moments[name].covariance(horizon, interval), horizon)
+                moments = self._moments[name]
+                value = _with_extrapolation(value, moments.covariance(horizon, interval),
+                                            horizon, moments.correlations())
             return value
         if after_ok:
             # A fresh sample just ahead beats a stale one behind (clock jitter, a dropout).
             if after.value.reason:
                 return after.value
             horizon = after.stamp - stamp
-            return _with_extrapolation(after.value,
-                                       self._moments[name].covariance(horizon, 0.0), horizon)
+            moments = self._moments[name]
+            return _with_extrapolation(after.value, moments.covariance(horizon, 0.0), horizon,
+                                       moments.correlations())
         if before is not None:
             return before.value
         return None if after is None else after.value
@@ -532,6 +534,7 @@ def _blend(a: float, b: float, w: float, fallback: float) -> float:
 
 
 _VELOCITY_NAMES = tuple(f.name for f in fields(VelocitySample))
+_FULLY_CORRELATED = VelocitySample.correlation
 
 
 def _interpolate(before: Sample, after: Sample, stamp: float):
@@ -544,7 +547,8 @@ def _interpolate(before: Sample, after: Sample, stamp: float):
         return _built(VelocitySample, _VELOCITY_NAMES, (
             stamp, _blend(a.vx, b.vx, w, near.vx), _blend(a.vy, b.vy, w, near.vy),
             _blend(a.yaw_rate, b.yaw_rate, w, near.yaw_rate), '',
-            _blend(a.ax, b.ax, w, near.ax), _blend(a.ay, b.ay, w, near.ay), None, 0.0))
+            _blend(a.ax, b.ax, w, near.ax), _blend(a.ay, b.ay, w, near.ay), None, 0.0,
+            _FULLY_CORRELATED))
     return SteeringSample(stamp, _blend(a.angle, b.angle, w, near.angle))
 
 
@@ -573,18 +577,21 @@ def _extrapolate(previous: Optional[Sample], last: Sample, stamp: float,
     return SteeringSample(b.stamp, _blend(b.angle, a.angle, w, b.angle)), interval
 
 
-def _with_extrapolation(value, covariance: Optional[tuple], horizon: float):
+def _with_extrapolation(value, covariance: Optional[tuple], horizon: float,
+                        correlation: tuple):
     """
     Return the sample ``value`` carrying ``covariance`` (packed), ``horizon`` [s] past its own.
+
+    ``correlation`` the slope changes' lag correlations (for the transient slip's memory).
 
     None (the moments not known yet, the first samples) carries the horizon alone (the transient
     slip's memory of the extrapolation needs it all the same).
     """
     if isinstance(value, VelocitySample):
         return VelocitySample(value.stamp, value.vx, value.vy, value.yaw_rate, value.reason,
-                              value.ax, value.ay, covariance, horizon)
+                              value.ax, value.ay, covariance, horizon, correlation)
     return SteeringSample(value.stamp, value.angle, value.reason,
-                          0.0 if covariance is None else covariance[0], horizon)
+                          0.0 if covariance is None else covariance[0], horizon, correlation)
 
 
 def in_stamp_order(batches: Sequence[list[TireCycle]]) -> list[TireCycle]:
