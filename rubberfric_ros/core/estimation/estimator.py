@@ -506,8 +506,9 @@ def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ra
     interval's extrapolation the relaxed slip holds.
     """
     if state is None or not 0.0 < stamp - state[0] <= _MAX_TRANSIENT_GAP:
-        return (stamp, slip_ratio, slip_angle, _memory_step(None, 0.0, *velocity),
-                _memory_step(None, 0.0, *steering))
+        # The steady state: the relaxed slip is this cycle's (k = 1).
+        return (stamp, slip_ratio, slip_angle, _memory_step(None, 1.0, *velocity),
+                _memory_step(None, 1.0, *steering))
     # Exact update of sigma ds'/dt + |V| s' = |V| s for s held over the step.
     k = -math.expm1(-speed * (stamp - state[0]) / sigma)
     return (stamp, state[1] + (slip_ratio - state[1]) * k,
@@ -524,15 +525,20 @@ def _memory_step(memory: Optional[tuple], k: float, horizon: float, base: float)
     sum_i A_i q_i over the current interval (A_0) and the L = :data:`_LAGS` before it. A new
     ``base`` starts a new interval; older ones join A_L, as if they had its slope change (exact
     for a manoeuvre, a slight excess for noise, whose slope changes more than two apart are
-    uncorrelated).
+    uncorrelated). None while nothing was extrapolated (the interpolated cycles' path).
     """
     if memory is None:
-        return (base, horizon) + (0.0,) * _LAGS
+        if horizon == 0.0:
+            return None
+        memory = (base,) + _NO_WEIGHTS
     weights = memory[1:]
     if base != memory[0]:
         weights = (0.0,) + weights[:-2] + (weights[-2] + weights[-1],)
     return (base, weights[0] + (horizon - weights[0]) * k) + tuple(a - a * k
                                                                     for a in weights[1:])
+
+
+_NO_WEIGHTS = (0.0,) * (_LAGS + 1)
 
 
 def _relaxed_share(ops, horizon, memory, correlation):
@@ -1058,11 +1064,12 @@ class TireEstimator:
             def wrench_at(ratio, angle_):
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
+            memory = self._transient
             shares = (1.0, 1.0) if c.relaxation_length <= 0.0 else (
-                _relaxed_share(FLOATS, velocity.horizon, self._transient[3][1:],
-                               velocity.correlation),
-                _relaxed_share(FLOATS, inputs[1][0], self._transient[4][1:],
-                               steering.correlation) if turn else 0.0)
+                _relaxed_share(FLOATS, velocity.horizon, memory[3][1:], velocity.correlation)
+                if memory[3] is not None else 0.0,
+                _relaxed_share(FLOATS, inputs[1][0], memory[4][1:], steering.correlation)
+                if turn and memory[4] is not None else 0.0)
             added = self._extrapolation_added(
                 wrench_at, (fx, fy, mz), velocity.extrapolation, turn, angle, corrected,
                 wheel_speed, model_ratio, model_angle, FLOATS, shares)
@@ -1220,7 +1227,8 @@ class TireEstimator:
                     transient, *row[:4], sigma, (row[4].horizon, row[4].stamp),
                     (row[5].horizon, row[5].stamp) if steered else (0.0, 0.0))
                 relaxed.append(transient[1:3])
-                memories.append(transient[3][1:] + transient[4][1:])
+                memories.append((_NO_WEIGHTS if transient[3] is None else transient[3][1:])
+                                + (_NO_WEIGHTS if transient[4] is None else transient[4][1:]))
             width = _LAGS + 1
             model_ratio, model_angle = np.array(relaxed).T
             memories = np.array(memories).T
