@@ -534,8 +534,8 @@ def _memory_step(memory: Optional[tuple], k: float, horizon: float, base: float)
     weights = memory[1:]
     if base != memory[0]:
         weights = (0.0,) + weights[:-2] + (weights[-2] + weights[-1],)
-    return (base, weights[0] + (horizon - weights[0]) * k) + tuple(a - a * k
-                                                                    for a in weights[1:])
+    older = tuple(a - a * k for a in weights[1:])
+    return (base, weights[0] + (horizon - weights[0]) * k) + older
 
 
 _NO_WEIGHTS = (0.0,) * (_LAGS + 1)
