@@ -39,10 +39,10 @@ rigid-body map and the rotation by the steering angle are linear in the body vel
 steering angle turns (v_long, v_lat) by d(v_long, v_lat)/d delta = (v_lat, -v_long)), from there
 to the slip ratio and angle (their derivatives, below) and to the wrench through the model's
 derivatives with respect to the slip (:func:`slip_derivatives`, forward differences of the
-brush model). The transient slip's relaxation is left out: its relaxed slip is a weighted mean
-of the recent kinematic slips, whose extrapolation errors are of the same size or smaller. The
-friction's dependence on the sliding speed is left out too (second order next to the slip's).
-One implementation for one cycle (floats) and for a block (arrays).
+brush model). The transient slip's share of it is the caller's (the estimator scales the
+velocity's covariance by it); the friction's dependence on the sliding speed is left out
+(second order next to the slip's). One implementation for one cycle (floats) and for a block
+(arrays).
 """
 
 from __future__ import annotations
