@@ -228,3 +228,52 @@ def test_with_transient_slip_the_added_variance_follows_the_relaxed_slip():
         assert a.covariance.fy_fy - b.covariance.fy_fy == pytest.approx(dfy * dfy, rel=0.1)
         checked += 1
     assert checked >= 30
+
+
+def test_white_noise_gives_the_second_differences_moments_and_correlations():
+    # q of white noise n (std s) sampled every T is (n_k+1 - 2 n_k + n_k-1) / T: variance
+    # 6 s^2 / T^2, correlation -4/6 at lag 1, 1/6 at lag 2, 0 beyond (by hand).
+    rng = np.random.default_rng(3)
+    moments = SlopeMoments(1, memory=10 ** 9)        # a plain mean over the whole series
+    s = 0.005
+    for k, n in enumerate(rng.normal(0.0, s, 20000)):
+        moments.add(k * T, (20.0 + n,), 0.05)
+    # 20 000 samples: about 2 % on the variance, 0.01 on the correlations (sampling, 4 sigma).
+    assert moments.change_moment[0] == pytest.approx(6.0 * s * s / (T * T), rel=0.04)
+    np.testing.assert_allclose(moments.correlations(), (-4.0 / 6.0, 1.0 / 6.0) + (0.0,) * 6,
+                               atol=0.03)
+
+
+def test_with_noisy_velocity_and_transient_slip_the_added_variance_matches_the_changes():
+    # Velocity noise makes the slope changes anti-correlated; the relaxed slip averages them
+    # over sigma / V (about two intervals). Over 2000 extrapolated cycles the force change
+    # between the two channels, over the added standard deviation, must have a mean square
+    # near 1: 0.7-1.3 (the cycles of one interval share their q: some 400 independent ones).
+    config = AT_ONCE.with_parameters({'relaxation_length': 0.4, 'mu_source': 'parameter',
+                                      'load_source': 'parameter'})
+    at_once = TireChannel(config)
+    at_stamp = TireChannel(config.with_parameters({'sync_wait': 0.03}))
+    rng = np.random.default_rng(5)
+    once, there = {}, {}
+    for k in range(2600):
+        t = 0.002 * k
+        if k % 5 == 0:
+            noise = rng.normal(0.0, (0.005, 0.005, 0.0005))
+            sample = VelocitySample(t, 20.0 + noise[0], 0.4 + noise[1], 0.05 + noise[2])
+            for channel, out in ((at_once, once), (at_stamp, there)):
+                out.update((c.result.stamp, c.result) for c in channel.velocity(sample))
+        for channel, out in ((at_once, once), (at_stamp, there)):
+            out.update((c.result.stamp, c.result)
+                       for c in channel.wheel_speed('x', t, 20.0 * 1.04 / RADIUS))
+    z = []
+    for stamp, a in once.items():
+        b = there.get(stamp)
+        if stamp < 0.5 or b is None or round(stamp / 0.002) % 5 == 0:
+            continue
+        for force, variance in (('fx', 'fx_fx'), ('fy', 'fy_fy')):
+            added = getattr(a.covariance, variance) - getattr(b.covariance, variance)
+            change = getattr(a.wrench, force) - getattr(b.wrench, force)
+            z.append(change / math.sqrt(added))
+    z = np.array(z)
+    assert z.size > 3000
+    assert 0.7 <= float(np.mean(z * z)) <= 1.3

@@ -59,7 +59,8 @@ from rubberfric_ros.core.estimation.covariance import (ARRAYS, extrapolation_cov
                                                        wrench_covariance_block,
                                                        WrenchCovariance)
 # Intervals of slope changes before the current one whose share of the transient slip is kept
-# apart (_memory_step): four velocity intervals of 10 ms cover a relaxation memory of 20 ms.
+# apart (_memory_step): eight velocity intervals of 10 ms, four relaxation memories of 20 ms
+# (with four, folding the rest into the last overstated the variance of noise by 40 %).
 from rubberfric_ros.core.estimation.extrapolation import LAGS as _LAGS
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
 from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
@@ -403,7 +404,7 @@ class VelocitySample:
     measured or interpolated there: the covariance that adds, packed (vx vx, vy vy, r r
     [m^2/s^2, m^2/s^2, rad^2/s^2], vx vy, vx r, vy r; :mod:`.extrapolation`); None: none.
     ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not), ``correlation``
-    the correlations of the slope changes it was extrapolated with at lags 1 to 4 [-].
+    the correlations of the slope changes it was extrapolated with at lags 1 to 8 [-].
     """
 
     stamp: float

@@ -50,7 +50,7 @@ __all__ = ['MEMORY', 'LAGS', 'SlopeMoments']
 # 100 Hz velocity, long enough for a stable mean, short enough to follow a manoeuvre.
 MEMORY = 50
 # Lags of the slope changes' correlation kept.
-LAGS = 4
+LAGS = 8
 
 
 def _packed_outer(values: Sequence[float]) -> tuple:
