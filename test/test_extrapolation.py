@@ -184,12 +184,16 @@ def test_a_block_adds_what_cycle_by_cycle_adds(relaxation):
                         SteeringSample(s.stamp, s.angle))
             for t, w, v, s in zip(stamps, wheels, velocities, steerings)]
     # Only the cycles with an extrapolated input change, and only by adding.
+    # With transient slip a cycle that is not extrapolated itself still holds the relaxed
+    # memory of the ones before it; the first cycle has nothing before it.
     for k, (a, b) in enumerate(zip(block, bare)):
         if k % 3 or k % 2:
             assert a.covariance.fx_fx > b.covariance.fx_fx
             assert a.covariance.fy_fy > b.covariance.fy_fy
-        else:
+        elif relaxation == 0.0 or k == 0:
             np.testing.assert_array_equal(a.covariance.matrix(), b.covariance.matrix())
+        else:
+            assert a.covariance.fx_fx > b.covariance.fx_fx
 
 
 def test_with_transient_slip_the_added_variance_follows_the_relaxed_slip():
@@ -200,7 +204,8 @@ def test_with_transient_slip_the_added_variance_follows_the_relaxed_slip():
     # the slip sensitivities of their own cycles, for which the current cycle's stand in (the
     # speed moves by 0.3 m/s in 20 ms here). Without relaxation the same comparison is 1 %.
     # From 0.1 s on: the first interval is held (no slope yet, its error h s, not h q), and
-    # the relaxed slip forgets it by exp(-V t / sigma), 0.7 % at 0.1 s.
+    # the relaxed slip forgets it by exp(-V t / sigma), 0.7 % at 0.1 s. The cycles at the
+    # velocity stamps are not extrapolated but hold the relaxed memory of the ones before.
     config = AT_ONCE.with_parameters({'relaxation_length': 0.4, 'mu_source': 'parameter',
                                       'load_source': 'parameter'})
     at_once = TireChannel(config)
@@ -220,14 +225,14 @@ def test_with_transient_slip_the_added_variance_follows_the_relaxed_slip():
     checked = 0
     for stamp, a in once.items():
         b = there.get(stamp)
-        if stamp < 0.1 or b is None or round(stamp / 0.002) % 5 == 0:
+        if stamp < 0.1 or b is None:
             continue
         assert a.status == b.status == Status.OK
         dfx, dfy = a.wrench.fx - b.wrench.fx, a.wrench.fy - b.wrench.fy
         assert a.covariance.fx_fx - b.covariance.fx_fx == pytest.approx(dfx * dfx, rel=0.1)
         assert a.covariance.fy_fy - b.covariance.fy_fy == pytest.approx(dfy * dfy, rel=0.1)
         checked += 1
-    assert checked >= 30
+    assert checked >= 45
 
 
 def test_white_noise_gives_the_second_differences_moments_and_correlations():
@@ -246,7 +251,8 @@ def test_white_noise_gives_the_second_differences_moments_and_correlations():
 
 def test_with_noisy_velocity_and_transient_slip_the_added_variance_matches_the_changes():
     # Velocity noise makes the slope changes anti-correlated; the relaxed slip averages them
-    # over sigma / V (about two intervals). Over 2000 extrapolated cycles the force change
+    # over sigma / V (about two intervals). Over 2300 cycles (every one: those at the velocity
+    # stamps hold the relaxed memory of the extrapolated ones before them) the force change
     # between the two channels, over the added standard deviation, must have a mean square
     # near 1: 0.7-1.3 (the cycles of one interval share their q: some 400 independent ones).
     config = AT_ONCE.with_parameters({'relaxation_length': 0.4, 'mu_source': 'parameter',
@@ -268,12 +274,12 @@ def test_with_noisy_velocity_and_transient_slip_the_added_variance_matches_the_c
     z = []
     for stamp, a in once.items():
         b = there.get(stamp)
-        if stamp < 0.5 or b is None or round(stamp / 0.002) % 5 == 0:
+        if stamp < 0.5 or b is None:
             continue
         for force, variance in (('fx', 'fx_fx'), ('fy', 'fy_fy')):
             added = getattr(a.covariance, variance) - getattr(b.covariance, variance)
             change = getattr(a.wrench, force) - getattr(b.wrench, force)
             z.append(change / math.sqrt(added))
     z = np.array(z)
-    assert z.size > 3000
+    assert z.size > 4000
     assert 0.7 <= float(np.mean(z * z)) <= 1.3

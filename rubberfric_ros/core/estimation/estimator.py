@@ -536,29 +536,46 @@ def _memory_step(memory: Optional[tuple], k: float, horizon: float, base: float)
     if base != memory[0]:
         weights = (0.0,) + weights[:-2] + (weights[-2] + weights[-1],)
     older = tuple(a - a * k for a in weights[1:])
-    return (base, weights[0] + (horizon - weights[0]) * k) + older
+    current = weights[0] + (horizon - weights[0]) * k
+    if horizon == 0.0 and abs(current) + sum(abs(a) for a in older) < _FORGOTTEN:
+        return None
+    return (base, current) + older
 
 
 _NO_WEIGHTS = (0.0,) * (_LAGS + 1)
+# Relaxed horizons [s] below which the memory of an extrapolation is dropped: a variance of
+# 1e-18 s^2 times the slope changes' (of order 1 m^2/s^4), nothing a float of a force holds.
+_FORGOTTEN = 1e-9
 
 
-def _relaxed_share(ops, horizon, memory, correlation):
+def _relaxed_weight(ops, memory, correlation):
     """
-    Return the share of an extrapolation's covariance h^2 E[q q^T] that the relaxed slip holds.
+    Return sum_ij A_i A_j rho_|i-j| [s^2]: the relaxed slip's share of E[q q^T].
 
     ``memory`` (A_0, ..., A_L) of :func:`_memory_step`, ``correlation`` (rho_1, ..., rho_L) of
     the slope changes at lags 1 to L (:meth:`~.extrapolation.SlopeMoments.correlations`): the
-    variance of sum_i A_i q_i is (sum_ij A_i A_j rho_|i-j|) E[q q^T], over h^2. Floats or a
-    block's arrays; 0 where nothing was extrapolated.
+    variance of sum_i A_i q_i. Floats or a block's arrays; at least 0 (the measured
+    correlations need not make a positive definite matrix).
     """
     weight = 0.0
     for i, a in enumerate(memory):
         weight = weight + a * a
         for lag, b in enumerate(memory[i + 1:]):
             weight = weight + 2.0 * correlation[lag] * a * b
-    weight = ops.maximum(weight, 0.0)
-    safe = ops.where(horizon > 0.0, horizon, 1.0)
-    return ops.where(horizon > 0.0, weight / (safe * safe), 0.0)
+    return ops.maximum(weight, 0.0)
+
+
+def _rate(covariance, horizon: float, correlation) -> Optional[tuple]:
+    """
+    Return (covariance / h^2, correlation) of an extrapolated sample, or None if it is none.
+
+    ``covariance`` the packed entries of the sample's extrapolation (None or all 0: none),
+    ``horizon`` h [s].
+    """
+    if covariance is None or not horizon > 0.0:
+        return None
+    h2 = horizon * horizon
+    return tuple(v / h2 for v in covariance), correlation
 
 
 @dataclass(frozen=True)
@@ -751,6 +768,10 @@ class TireEstimator:
             self.radius_updates: Counter = Counter()
         if old is None or config.relaxation_length != old.relaxation_length:
             self._transient = None
+            # The last extrapolation's slope-change covariance per second squared and its
+            # correlations, per input (velocity, steering): what the relaxed slip's memory of
+            # it is weighed with, on the cycles after it too (None: none yet).
+            self._rates = (None, None)
 
     def _apply_pending(self) -> None:
         if self._pending is not None:
@@ -1005,12 +1026,15 @@ class TireEstimator:
             return self._refuse(stamp, Status.INVALID_INPUT,
                                 'speeds too large: the slip kinematics overflow')
         turn = steering.extrapolation if self._needs_steering and steering is not None else 0.0
-        extrapolated = velocity.extrapolation is not None or turn
+        moved = velocity.extrapolation
         inputs = ((velocity.horizon, velocity.stamp),
                   (steering.horizon, steering.stamp) if self._needs_steering
                   and steering is not None else (0.0, 0.0))
         model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle,
                                                  inputs)
+        if c.relaxation_length > 0.0:
+            moved, turn = self._relaxed_inputs(velocity, steering, moved, turn)
+        extrapolated = moved is not None or turn
         if c.load_acceleration_window > 0.0 and math.isfinite(velocity.ax) \
                 and math.isfinite(velocity.ay):
             acceleration = (velocity.ax, velocity.ay)
@@ -1065,15 +1089,9 @@ class TireEstimator:
             def wrench_at(ratio, angle_):
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
-            memory = self._transient
-            shares = (1.0, 1.0) if c.relaxation_length <= 0.0 else (
-                _relaxed_share(FLOATS, velocity.horizon, memory[3][1:], velocity.correlation)
-                if memory[3] is not None else 0.0,
-                _relaxed_share(FLOATS, inputs[1][0], memory[4][1:], steering.correlation)
-                if turn and memory[4] is not None else 0.0)
             added = self._extrapolation_added(
-                wrench_at, (fx, fy, mz), velocity.extrapolation, turn, angle, corrected,
-                wheel_speed, model_ratio, model_angle, FLOATS, shares)
+                wrench_at, (fx, fy, mz), moved, turn, angle, corrected, wheel_speed,
+                model_ratio, model_angle, FLOATS)
             entries = list(_COVARIANCE_VALUES(cov))
             for index, value in zip(_EXTRAPOLATED_INDICES, added):
                 entries[index] += value
@@ -1094,8 +1112,32 @@ class TireEstimator:
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
 
+    def _relaxed_inputs(self, velocity, steering, moved, turn) -> tuple:
+        """
+        Return the (velocity covariance, steering variance) the relaxed slip holds this cycle.
+
+        With transient slip the model's slip holds sum_i A_i q_i of the extrapolations of the
+        last intervals (:func:`_memory_step`), also on a cycle that is not extrapolated itself
+        (one at a velocity sample's stamp): their variance is :func:`_relaxed_weight` times the
+        slope changes' covariance of the last extrapolation (``moved``, ``turn``: this cycle's,
+        None and 0.0 when not extrapolated).
+        """
+        v_rate, s_rate = self._rates
+        v_rate = _rate(moved, velocity.horizon, velocity.correlation) or v_rate
+        if turn:
+            s_rate = _rate((turn,), steering.horizon, steering.correlation) or s_rate
+        self._rates = v_rate, s_rate
+        memory = self._transient
+        moved, turn = None, 0.0
+        if memory[3] is not None and v_rate is not None:
+            weight = _relaxed_weight(FLOATS, memory[3][1:], v_rate[1])
+            moved = tuple(weight * v for v in v_rate[0])
+        if memory[4] is not None and s_rate is not None:
+            turn = _relaxed_weight(FLOATS, memory[4][1:], s_rate[1]) * s_rate[0][0]
+        return moved, turn
+
     def _extrapolation_added(self, wrench, base, velocity, steering, angle, corrected,
-                             wheel_speed, model_ratio, model_angle, ops, shares) -> tuple:
+                             wheel_speed, model_ratio, model_angle, ops) -> tuple:
         """
         Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
 
@@ -1104,17 +1146,14 @@ class TireEstimator:
         covariance (None: zeros), ``steering`` the angle's variance [rad^2]; ``corrected`` the
         wheel-frame velocity the model's slip is taken at [m/s]: floats for one cycle (``ops``
         FLOATS), arrays for a block (ARRAYS, :meth:`cycle_block`), the one place both paths
-        compute it (:func:`~.covariance.extrapolation_covariance`). ``shares`` scale the
-        velocity's and the steering's covariance to what reaches the relaxed slip
-        (:func:`_relaxed_shares`).
+        compute it (:func:`~.covariance.extrapolation_covariance`).
         """
         c = self._config
         derivatives = slip_derivatives(wrench, model_ratio, model_angle, base, ops)
         velocity = _NO_VELOCITY_COVARIANCE if velocity is None else velocity
-        velocity = tuple(shares[0] * v for v in velocity)
         return extrapolation_covariance(
-            velocity, shares[1] * steering, c.wheel_x, c.wheel_y, angle, corrected[0],
-            corrected[1], wheel_speed * c.effective_radius, derivatives, ops)
+            velocity, steering, c.wheel_x, c.wheel_y, angle, corrected[0], corrected[1],
+            wheel_speed * c.effective_radius, derivatives, ops)
 
     def saturation_friction(self, level, mu_hysteresis, sliding_friction):
         """
@@ -1214,25 +1253,35 @@ class TireEstimator:
         model_ratio, model_angle = slip_ratio, slip_angle
         transient = self._transient
         sigma = c.relaxation_length
-        extrapolated = [i for i, (v, s) in enumerate(zip(velocities, steerings))
-                        if v.extrapolation is not None
-                        or (self._needs_steering and s.extrapolation)]
-        memories = None
+        steered = self._needs_steering
+        moved = [v.extrapolation for v in velocities]
+        turns = [s.extrapolation if steered else 0.0 for s in steerings]
         if sigma > 0.0:
-            # The recurrence is sequential; each step is the per-cycle one (a float scan).
-            relaxed, memories = [], []
-            steered = self._needs_steering
-            for row in zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
-                           slip_angle.tolist(), velocities, steerings):
+            # The recurrence is sequential; each step is the per-cycle one (a float scan), and
+            # so is what the relaxed slip holds of the extrapolations (_relaxed_inputs).
+            relaxed = []
+            v_rate, s_rate = self._rates
+            for index, row in enumerate(zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
+                                            slip_angle.tolist(), velocities, steerings)):
+                v, st = row[4], row[5]
                 transient = _relaxation_step(
-                    transient, *row[:4], sigma, (row[4].horizon, row[4].stamp),
-                    (row[5].horizon, row[5].stamp) if steered else (0.0, 0.0))
+                    transient, *row[:4], sigma, (v.horizon, v.stamp),
+                    (st.horizon, st.stamp) if steered else (0.0, 0.0))
                 relaxed.append(transient[1:3])
-                memories.append((_NO_WEIGHTS if transient[3] is None else transient[3][1:])
-                                + (_NO_WEIGHTS if transient[4] is None else transient[4][1:]))
-            width = _LAGS + 1
+                v_rate = _rate(moved[index], v.horizon, v.correlation) or v_rate
+                if turns[index]:
+                    s_rate = _rate((turns[index],), st.horizon, st.correlation) or s_rate
+                moved[index] = None
+                turns[index] = 0.0
+                if transient[3] is not None and v_rate is not None:
+                    weight = _relaxed_weight(FLOATS, transient[3][1:], v_rate[1])
+                    moved[index] = tuple(weight * x for x in v_rate[0])
+                if transient[4] is not None and s_rate is not None:
+                    turns[index] = _relaxed_weight(FLOATS, transient[4][1:],
+                                                   s_rate[1]) * s_rate[0][0]
+            self._rates = v_rate, s_rate
             model_ratio, model_angle = np.array(relaxed).T
-            memories = np.array(memories).T
+        extrapolated = [i for i, (m, t) in enumerate(zip(moved, turns)) if m is not None or t]
         if c.load_acceleration_window > 0.0:
             usable = np.isfinite(ax) & np.isfinite(ay)
             accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
@@ -1265,22 +1314,10 @@ class TireEstimator:
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
                                       (c.force_model_error * fz) ** 2)
         if extrapolated:
-            at = np.array(extrapolated)
-            shares = (1.0, 1.0)
-            if memories is not None:
-                rows = np.array([(velocities[i].horizon, *velocities[i].correlation,
-                                  steerings[i].horizon if self._needs_steering else 0.0,
-                                  *(steerings[i].correlation if self._needs_steering
-                                    else (1.0,) * _LAGS)) for i in extrapolated],
-                                dtype=float).T
-                v, t = rows[:_LAGS + 1], rows[_LAGS + 1:]
-                shares = (_relaxed_share(ARRAYS, v[0], memories[:width, at], v[1:]),
-                          _relaxed_share(ARRAYS, t[0], memories[width:, at], t[1:]))
-            cov = self._block_extrapolation(cov, extrapolated, velocities, steerings, fz, length,
+            cov = self._block_extrapolation(cov, extrapolated, moved, turns, fz, length,
                                             mu_slide, angle, v_long, v_lat, wheel, model_ratio,
                                             model_angle, bx if self._offset.enabled else None,
-                                            by if self._offset.enabled else None, (fx, fy, mz),
-                                            shares)
+                                            by if self._offset.enabled else None, (fx, fy, mz))
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1323,16 +1360,19 @@ class TireEstimator:
             self._transient = transient
         return out
 
-    def _block_extrapolation(self, cov, rows, velocities, steerings, fz, length, mu_slide, angle,
+    def _block_extrapolation(self, cov, rows, moved, turns, fz, length, mu_slide, angle,
                              v_long, v_lat, wheel, model_ratio, model_angle, bx, by,
-                             wrench, shares) -> tuple:
-        """Return the block's covariance entries with the extrapolated cycles' ``rows`` added."""
+                             wrench) -> tuple:
+        """
+        Return the block's covariance entries with the extrapolated cycles' ``rows`` added.
+
+        ``moved`` and ``turns`` the velocity covariance (None: none) and the steering variance
+        of each cycle, as the relaxed slip holds them.
+        """
         c = self._config
         at = np.array(rows)
-        velocity = np.array([velocities[i].extrapolation or _NO_VELOCITY_COVARIANCE
-                             for i in rows], dtype=float).T
-        turn = np.array([steerings[i].extrapolation if self._needs_steering else 0.0
-                         for i in rows], dtype=float)
+        velocity = np.array([moved[i] or _NO_VELOCITY_COVARIANCE for i in rows], dtype=float).T
+        turn = np.array([turns[i] for i in rows], dtype=float)
         corrected = (v_long[at], v_lat[at]) if bx is None \
             else (v_long[at] + bx[at], v_lat[at] + by[at])
         fz_, length_, mu_ = fz[at], length[at], mu_slide[at]
@@ -1343,7 +1383,7 @@ class TireEstimator:
                                        c.pressure_exponent, c.camber, c.effective_radius)[:3]
         added = self._extrapolation_added(
             wrench_at, tuple(w[at] for w in wrench), tuple(velocity), turn, angle[at],
-            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS, shares)
+            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS)
         cov = list(cov)
         for index, value in zip(_EXTRAPOLATED_INDICES, added):
             entry = np.array(cov[index], dtype=float)
