@@ -243,6 +243,8 @@ def test_white_noise_gives_the_second_differences_moments_and_correlations():
     s = 0.005
     for k, n in enumerate(rng.normal(0.0, s, 20000)):
         moments.add(k * T, (20.0 + n,), 0.05)
+        if k % 100 == 0:
+            assert moments.changes >= 0      # read, as sync_wait 0 does: every sample is folded
     # 20 000 samples: about 2 % on the variance, 0.01 on the correlations (sampling, 4 sigma).
     assert moments.change_moment[0] == pytest.approx(6.0 * s * s / (T * T), rel=0.04)
     np.testing.assert_allclose(moments.correlations(), (-4.0 / 6.0, 1.0 / 6.0) + (0.0,) * 6,
@@ -283,3 +285,22 @@ def test_with_noisy_velocity_and_transient_slip_the_added_variance_matches_the_c
     z = np.array(z)
     assert z.size > 4000
     assert 0.7 <= float(np.mean(z * z)) <= 1.3
+
+
+def test_samples_wait_until_asked_for_and_the_oldest_beyond_the_limit_are_left_out():
+    from rubberfric_ros.core.estimation.extrapolation import PENDING
+    eager, lazy = SlopeMoments(1), SlopeMoments(1)
+    series = [(k * T, (0.5 * (k * T) ** 2 + 0.001 * (k % 3),)) for k in range(PENDING + 60)]
+    for stamp, values in series:
+        eager.add(stamp, values, 0.05)
+        assert eager.changes >= 0             # folded at once
+        lazy.add(stamp, values, 0.05)
+    # The lazy one folded only the last PENDING samples, its chain restarted before them.
+    assert lazy.changes == PENDING - 2
+    tail = SlopeMoments(1)
+    for stamp, values in series[-PENDING:]:
+        tail.add(stamp, values, 0.05)
+    assert lazy.change_moment == tail.change_moment
+    assert lazy.correlations() == tail.correlations()
+    # Asked for often enough, waiting changes nothing.
+    assert eager.changes == PENDING + 58

@@ -41,6 +41,7 @@ the components pooled).
 
 from __future__ import annotations
 
+from collections import deque
 import math
 from typing import Optional, Sequence
 
@@ -51,6 +52,10 @@ __all__ = ['MEMORY', 'LAGS', 'SlopeMoments']
 MEMORY = 50
 # Lags of the slope changes' correlation kept.
 LAGS = 8
+# Samples taken but not yet folded into the moments, at most: the moments are needed only when
+# a cycle is extrapolated (with the default sync_wait, rarely), so samples wait until then; a
+# longer wait keeps the last PENDING (four memories: what the means would still remember).
+PENDING = 4 * MEMORY
 
 
 def _packed_outer(values: Sequence[float]) -> tuple:
@@ -68,7 +73,8 @@ class SlopeMoments:
 
     Feed the samples with :meth:`add` as they arrive; :meth:`covariance` returns the variance of
     an extrapolation (module docstring). Entries are packed: the diagonal, then the upper
-    triangle row by row ((0, 1), (0, 2), (1, 2) for three components).
+    triangle row by row ((0, 1), (0, 2), (1, 2) for three components). The samples are folded
+    in when a figure is asked for (up to :data:`PENDING` of them; older ones left out).
     """
 
     def __init__(self, size: int, memory: int = MEMORY) -> None:
@@ -77,10 +83,12 @@ class SlopeMoments:
         self.memory = int(memory)
         self._last: Optional[tuple] = None
         self._slope: Optional[tuple] = None
-        self.slopes = 0
-        self.changes = 0
-        self.slope_moment: Optional[tuple] = None
-        self.change_moment: Optional[tuple] = None
+        self._slopes = 0
+        self._changes = 0
+        self._slope_moment: Optional[tuple] = None
+        self._change_moment: Optional[tuple] = None
+        self._pending: deque = deque()
+        self._dropped = False
         # Running means of q_k . q_(k-1), q_k . q_(k-2) and q_k . q_k (the components pooled).
         self._recent: list = []
         self._lag_counts = [0] * LAGS
@@ -89,9 +97,36 @@ class SlopeMoments:
 
     def restart(self) -> None:
         """Forget the last sample and slope (a new timeline); the moments are kept."""
+        self._pending.append(None)
+
+    def _restart(self) -> None:
         self._last = None
         self._slope = None
         self._recent = []
+
+    @property
+    def slopes(self) -> int:
+        """Return how many slopes the moments hold."""
+        self._fold()
+        return self._slopes
+
+    @property
+    def changes(self) -> int:
+        """Return how many slope changes the moments hold."""
+        self._fold()
+        return self._changes
+
+    @property
+    def slope_moment(self) -> Optional[tuple]:
+        """Return the running mean of s s^T, packed (None: no slope yet)."""
+        self._fold()
+        return self._slope_moment
+
+    @property
+    def change_moment(self) -> Optional[tuple]:
+        """Return the running mean of q q^T, packed (None: no slope change yet)."""
+        self._fold()
+        return self._change_moment
 
     def add(self, stamp: float, values: Sequence[float], max_gap: float) -> None:
         """
@@ -101,8 +136,29 @@ class SlopeMoments:
         the slope across the gap is not one the extrapolation would use. A sample not after the
         previous one, or with a non-finite entry, restarts the chain and adds nothing.
         """
+        pending = self._pending
+        if len(pending) >= PENDING:
+            # The oldest waiting sample is left out: the chain restarts after it.
+            pending.popleft()
+            self._dropped = True
+        pending.append((stamp, values, max_gap))
+
+    def _fold(self) -> None:
+        """Fold the waiting samples into the moments, in the order they came."""
+        pending = self._pending
+        if self._dropped:
+            self._dropped = False
+            self._restart()
+        while pending:
+            sample = pending.popleft()
+            if sample is None:
+                self._restart()
+            else:
+                self._take(*sample)
+
+    def _take(self, stamp: float, values: Sequence[float], max_gap: float) -> None:
         if not all(math.isfinite(v) for v in values) or not math.isfinite(stamp):
-            self.restart()
+            self._restart()
             return
         last = self._last
         self._last = (stamp, tuple(values))
@@ -112,15 +168,16 @@ class SlopeMoments:
             return
         interval = stamp - last[0]
         slope = tuple((v - u) / interval for v, u in zip(values, last[1]))
-        self.slopes += 1
-        self.slope_moment = self._mean(self.slope_moment, self.slopes, _packed_outer(slope))
+        self._slopes += 1
+        self._slope_moment = self._mean(self._slope_moment, self._slopes, _packed_outer(slope))
         previous, self._slope = self._slope, slope
         if previous is None:
             return
         change = tuple(s - p for s, p in zip(slope, previous))
-        self.changes += 1
-        self.change_moment = self._mean(self.change_moment, self.changes, _packed_outer(change))
-        w = 1.0 / min(self.changes, self.memory)
+        self._changes += 1
+        self._change_moment = self._mean(self._change_moment, self._changes,
+                                         _packed_outer(change))
+        w = 1.0 / min(self._changes, self.memory)
         self._power += w * (sum(c * c for c in change) - self._power)
         for lag, earlier in enumerate(reversed(self._recent)):
             self._lag_counts[lag] += 1
@@ -136,6 +193,7 @@ class SlopeMoments:
         1.0 (the same slope change throughout: the larger variance for an average of
         extrapolations) while fewer than two lagged pairs were seen.
         """
+        self._fold()
         if self._power <= 0.0:
             return (1.0,) * LAGS
         return tuple(max(-1.0, min(1.0, lag / self._power)) if count >= 2 else 1.0
