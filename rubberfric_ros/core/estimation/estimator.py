@@ -53,9 +53,15 @@ from typing import Optional
 
 import numpy as np
 
-from rubberfric_ros.core.estimation.covariance import (wrench_covariance,
+from rubberfric_ros.core.estimation.covariance import (ARRAYS, extrapolation_covariance,
+                                                       FLOATS, slip_derivatives,
+                                                       wrench_covariance,
                                                        wrench_covariance_block,
                                                        WrenchCovariance)
+# Intervals of slope changes before the current one whose share of the transient slip is kept
+# apart (_memory_step): eight velocity intervals of 10 ms, four relaxation memories of 20 ms
+# (with four, folding the rest into the last overstated the variance of noise by 40 %).
+from rubberfric_ros.core.estimation.extrapolation import LAGS as _LAGS
 from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
 from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
                                                     GainFilter, load_contact_length, load_slope,
@@ -423,6 +429,11 @@ class VelocitySample:
     so that cycles report INVALID_INPUT until a good one arrives). ``ax``, ``ay`` [m/s^2] are
     the body acceleration (dv_x/dt - r v_y, dv_y/dt + r v_x) over the recent samples, filled
     in by the channel (NaN: not known; the load-transfer term is then left out).
+    ``extrapolation`` is set on a sample extrapolated (or held) to a cycle's stamp rather than
+    measured or interpolated there: the covariance that adds, packed (vx vx, vy vy, r r
+    [m^2/s^2, m^2/s^2, rad^2/s^2], vx vy, vx r, vy r; :mod:`.extrapolation`); None: none.
+    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not), ``correlation``
+    the correlations of the slope changes it was extrapolated with at lags 1 to 8 [-].
     """
 
     stamp: float
@@ -432,15 +443,27 @@ class VelocitySample:
     reason: str = ''
     ax: float = math.nan
     ay: float = math.nan
+    extrapolation: Optional[tuple] = None
+    horizon: float = 0.0
+    correlation: tuple = (1.0,) * _LAGS
 
 
 @dataclass(frozen=True)
 class SteeringSample:
-    """Road-wheel angle [rad, + left] at ``stamp`` [s]; ``reason`` as in VelocitySample."""
+    """
+    Road-wheel angle [rad, + left] at ``stamp`` [s]; ``reason`` as in VelocitySample.
+
+    ``extrapolation`` [rad^2] the variance an extrapolation to a cycle's stamp adds (0.0: none),
+    ``horizon`` [s] how far past its last sample it was extrapolated (0.0: not), ``correlation``
+    as in VelocitySample.
+    """
 
     stamp: float
     angle: float
     reason: str = ''
+    extrapolation: float = 0.0
+    horizon: float = 0.0
+    correlation: tuple = (1.0,) * _LAGS
 
 
 @dataclass(frozen=True)
@@ -500,19 +523,88 @@ def _built(cls, names: tuple, values) -> object:
 
 
 def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ratio: float,
-                     slip_angle: float, sigma: float) -> tuple[float, float, float]:
+                     slip_angle: float, sigma: float, velocity: tuple = (0.0, 0.0),
+                     steering: tuple = (0.0, 0.0)) -> tuple:
     """
-    Return the transient-slip state (stamp, relaxed ratio, relaxed angle) after one cycle (I3).
+    Return the transient-slip state after one cycle (I3).
 
-    ``state`` the previous one (None: none); ``speed`` [m/s] the wheel-centre speed,
-    ``sigma`` [m] the relaxation length. Restarts at the steady state after a gap.
+    (stamp, relaxed ratio, relaxed angle, velocity memory, steering memory): ``state`` the
+    previous one (None: none); ``speed`` [m/s] the wheel-centre speed, ``sigma`` [m] the
+    relaxation length. Restarts at the steady state after a gap. ``velocity`` and ``steering``
+    are (horizon [s], stamp of the sample extrapolated from [s]) of this cycle's inputs (horizon
+    0: not extrapolated); their memories (:func:`_memory_step`) say how much of each
+    interval's extrapolation the relaxed slip holds.
     """
     if state is None or not 0.0 < stamp - state[0] <= _MAX_TRANSIENT_GAP:
-        return stamp, slip_ratio, slip_angle
+        # The steady state: the relaxed slip is this cycle's (k = 1).
+        return (stamp, slip_ratio, slip_angle, _memory_step(None, 1.0, *velocity),
+                _memory_step(None, 1.0, *steering))
     # Exact update of sigma ds'/dt + |V| s' = |V| s for s held over the step.
     k = -math.expm1(-speed * (stamp - state[0]) / sigma)
     return (stamp, state[1] + (slip_ratio - state[1]) * k,
-            state[2] + (slip_angle - state[2]) * k)
+            state[2] + (slip_angle - state[2]) * k, _memory_step(state[3], k, *velocity),
+            _memory_step(state[4], k, *steering))
+
+
+def _memory_step(memory: Optional[tuple], k: float, horizon: float, base: float) -> tuple:
+    """
+    Return (base, A_0, ..., A_L): the relaxed weights of the last intervals' slope changes.
+
+    An input extrapolated h past its sample at ``base`` [s] is h q off the interpolated one (q
+    that interval's slope change): the relaxed slip, ``s' += (s - s') k``, holds
+    sum_i A_i q_i over the current interval (A_0) and the L = :data:`_LAGS` before it. A new
+    ``base`` starts a new interval; older ones join A_L, as if they had its slope change (exact
+    for a manoeuvre, a slight excess for noise, whose slope changes more than two apart are
+    uncorrelated). None while nothing was extrapolated (the interpolated cycles' path).
+    """
+    if memory is None:
+        if horizon == 0.0:
+            return None
+        memory = (base,) + _NO_WEIGHTS
+    weights = memory[1:]
+    if base != memory[0]:
+        weights = (0.0,) + weights[:-2] + (weights[-2] + weights[-1],)
+    older = tuple(a - a * k for a in weights[1:])
+    current = weights[0] + (horizon - weights[0]) * k
+    if horizon == 0.0 and abs(current) + sum(abs(a) for a in older) < _FORGOTTEN:
+        return None
+    return (base, current) + older
+
+
+_NO_WEIGHTS = (0.0,) * (_LAGS + 1)
+# Relaxed horizons [s] below which the memory of an extrapolation is dropped: a variance of
+# 1e-18 s^2 times the slope changes' (of order 1 m^2/s^4), nothing a float of a force holds.
+_FORGOTTEN = 1e-9
+
+
+def _relaxed_weight(ops, memory, correlation):
+    """
+    Return sum_ij A_i A_j rho_|i-j| [s^2]: the relaxed slip's share of E[q q^T].
+
+    ``memory`` (A_0, ..., A_L) of :func:`_memory_step`, ``correlation`` (rho_1, ..., rho_L) of
+    the slope changes at lags 1 to L (:meth:`~.extrapolation.SlopeMoments.correlations`): the
+    variance of sum_i A_i q_i. Floats or a block's arrays; at least 0 (the measured
+    correlations need not make a positive definite matrix).
+    """
+    weight = 0.0
+    for i, a in enumerate(memory):
+        weight = weight + a * a
+        for lag, b in enumerate(memory[i + 1:]):
+            weight = weight + 2.0 * correlation[lag] * a * b
+    return ops.maximum(weight, 0.0)
+
+
+def _rate(covariance, horizon: float, correlation) -> Optional[tuple]:
+    """
+    Return (covariance / h^2, correlation) of an extrapolated sample, or None if it is none.
+
+    ``covariance`` the packed entries of the sample's extrapolation (None or all 0: none),
+    ``horizon`` h [s].
+    """
+    if covariance is None or not horizon > 0.0:
+        return None
+    h2 = horizon * horizon
+    return tuple(v / h2 for v in covariance), correlation
 
 
 @dataclass(frozen=True)
@@ -542,6 +634,13 @@ _CYCLE_FIELD_NAMES = tuple(f.name for f in fields(CycleResult))
 _WRENCH_FIELD_NAMES = tuple(f.name for f in fields(Wrench))
 _COVARIANCE_FIELD_NAMES = tuple(f.name for f in fields(WrenchCovariance))
 _SENSITIVITY_VALUES = attrgetter('fx_mu', 'fy_mu', 'mz_mu', 'fx_fz', 'fy_fz', 'mz_fz')
+# The wrench covariance entries an extrapolated input adds to (no Fz: the load does not move
+# with the velocity), in the order of covariance.extrapolation_covariance, and their places
+# among WrenchCovariance's fields.
+_EXTRAPOLATED_ENTRIES = ('fx_fx', 'fy_fy', 'mz_mz', 'fx_fy', 'fx_mz', 'fy_mz')
+_EXTRAPOLATED_INDICES = tuple(_COVARIANCE_FIELD_NAMES.index(n) for n in _EXTRAPOLATED_ENTRIES)
+_COVARIANCE_VALUES = attrgetter(*_COVARIANCE_FIELD_NAMES)
+_NO_VELOCITY_COVARIANCE = (0.0,) * 6
 
 
 @dataclass(frozen=True)
@@ -711,6 +810,10 @@ class TireEstimator:
         if old is None or config.relaxation_length != old.relaxation_length \
                 or config.relaxation_source != old.relaxation_source:
             self._transient = None
+            # The last extrapolation's slope-change covariance per second squared and its
+            # correlations, per input (velocity, steering): what the relaxed slip's memory of
+            # it is weighed with, on the cycles after it too (None: none yet).
+            self._rates = (None, None)
         self._learned_lag = config.relaxation_source == 'learned' and self._relaxation.enabled
 
     def _apply_pending(self) -> None:
@@ -914,15 +1017,15 @@ class TireEstimator:
         # The marginal variance of the level: what the shared bias leaves unknown is in it.
         return level, variance
 
-    def _relaxed(self, stamp: float, speed: float, slip_ratio: float,
-                 slip_angle: float) -> tuple[float, float]:
+    def _relaxed(self, stamp: float, speed: float, slip_ratio: float, slip_angle: float,
+                 inputs: tuple = ((0.0, 0.0), (0.0, 0.0))) -> tuple[float, float]:
         """Return the relaxed (slip ratio, slip angle) of first-order transient slip (I3)."""
         sigma = self._relaxation.at(stamp)[0] if self._learned_lag \
             else self._config.relaxation_length
         if sigma <= 0.0:
             return slip_ratio, slip_angle
         self._transient = state = _relaxation_step(self._transient, stamp, speed, slip_ratio,
-                                                   slip_angle, sigma)
+                                                   slip_angle, sigma, *inputs)
         return state[1], state[2]
 
     def cycle(self, stamp: float, wheel_speed: float, velocity: Optional[VelocitySample],
@@ -961,9 +1064,11 @@ class TireEstimator:
             v_long, v_lat, wheel_speed, c.effective_radius, c.min_speed)
         slip_angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, slip_angle))
         kinematic_ratio, kinematic_angle = slip_ratio, slip_angle
+        corrected = raw
         if self._offset.enabled:
             offset = self._offset.at(stamp)
             if offset[0] != 0.0 or offset[1] != 0.0:
+                corrected = (raw[0] + offset[0], raw[1] + offset[1])
                 slip_ratio, slip_angle, sliding, low_speed, centre_speed, _ = slip_state_floats(
                     raw[0] + offset[0], raw[1] + offset[1], wheel_speed, c.effective_radius,
                     c.min_speed)
@@ -972,7 +1077,16 @@ class TireEstimator:
             # Finite inputs near the float limit (1e308 m/s) overflow: nothing finite to report.
             return self._refuse(stamp, Status.INVALID_INPUT,
                                 'speeds too large: the slip kinematics overflow')
-        model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle)
+        turn = steering.extrapolation if self._needs_steering and steering is not None else 0.0
+        moved = velocity.extrapolation
+        inputs = ((velocity.horizon, velocity.stamp),
+                  (steering.horizon, steering.stamp) if self._needs_steering
+                  and steering is not None else (0.0, 0.0))
+        model_ratio, model_angle = self._relaxed(stamp, centre_speed, slip_ratio, slip_angle,
+                                                 inputs)
+        if c.relaxation_length > 0.0:
+            moved, turn = self._relaxed_inputs(velocity, steering, moved, turn)
+        extrapolated = moved is not None or turn
         if self._relaxation.enabled:
             history = self._slip_history
             if history and stamp <= history[-1][0]:
@@ -1028,6 +1142,17 @@ class TireEstimator:
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
         cov = wrench_covariance(d, fz_variance, slide_variance, var_model)
+        if extrapolated:
+            def wrench_at(ratio, angle_):
+                return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
+                                            mu=mu_slide, strain_cap=False)[:3]
+            added = self._extrapolation_added(
+                wrench_at, (fx, fy, mz), moved, turn, angle, corrected, wheel_speed,
+                model_ratio, model_angle, FLOATS)
+            entries = list(_COVARIANCE_VALUES(cov))
+            for index, value in zip(_EXTRAPOLATED_INDICES, added):
+                entries[index] += value
+            cov = _built(WrenchCovariance, _COVARIANCE_FIELD_NAMES, entries)
         stds = (math.sqrt(cov.fx_fx), math.sqrt(cov.fy_fy), math.sqrt(cov.mz_mz))
         # Every field known: built directly (this is the 1 kHz path).
         fields_ = _built(FrictionFields, FRICTION_FIELD_NAMES, (
@@ -1043,6 +1168,49 @@ class TireEstimator:
         wrench = _built(Wrench, _WRENCH_FIELD_NAMES, (fx, fy, fz, mz))
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
+
+    def _relaxed_inputs(self, velocity, steering, moved, turn) -> tuple:
+        """
+        Return the (velocity covariance, steering variance) the relaxed slip holds this cycle.
+
+        With transient slip the model's slip holds sum_i A_i q_i of the extrapolations of the
+        last intervals (:func:`_memory_step`), also on a cycle that is not extrapolated itself
+        (one at a velocity sample's stamp): their variance is :func:`_relaxed_weight` times the
+        slope changes' covariance of the last extrapolation (``moved``, ``turn``: this cycle's,
+        None and 0.0 when not extrapolated).
+        """
+        v_rate, s_rate = self._rates
+        v_rate = _rate(moved, velocity.horizon, velocity.correlation) or v_rate
+        if turn:
+            s_rate = _rate((turn,), steering.horizon, steering.correlation) or s_rate
+        self._rates = v_rate, s_rate
+        memory = self._transient
+        moved, turn = None, 0.0
+        if memory[3] is not None and v_rate is not None:
+            weight = _relaxed_weight(FLOATS, memory[3][1:], v_rate[1])
+            moved = tuple(weight * v for v in v_rate[0])
+        if memory[4] is not None and s_rate is not None:
+            turn = _relaxed_weight(FLOATS, memory[4][1:], s_rate[1]) * s_rate[0][0]
+        return moved, turn
+
+    def _extrapolation_added(self, wrench, base, velocity, steering, angle, corrected,
+                             wheel_speed, model_ratio, model_angle, ops) -> tuple:
+        """
+        Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
+
+        ``wrench(ratio, angle)`` the model's (Fx, Fy, Mz) at this cycle's load and friction,
+        ``base`` its value at the cycle's slip; ``velocity`` the body velocity's packed
+        covariance (None: zeros), ``steering`` the angle's variance [rad^2]; ``corrected`` the
+        wheel-frame velocity the model's slip is taken at [m/s]: floats for one cycle (``ops``
+        FLOATS), arrays for a block (ARRAYS, :meth:`cycle_block`), the one place both paths
+        compute it (:func:`~.covariance.extrapolation_covariance`).
+        """
+        c = self._config
+        derivatives = slip_derivatives(wrench, model_ratio, model_angle, base, ops)
+        velocity = _NO_VELOCITY_COVARIANCE if velocity is None else velocity
+        return extrapolation_covariance(
+            velocity, steering, c.wheel_x, c.wheel_y, angle, corrected[0], corrected[1],
+            wheel_speed * c.effective_radius, derivatives, ops)
 
     def saturation_friction(self, level, mu_hysteresis, sliding_friction):
         """
@@ -1142,16 +1310,36 @@ class TireEstimator:
         model_ratio, model_angle = slip_ratio, slip_angle
         transient = self._transient
         sigma = c.relaxation_length
+        steered = self._needs_steering
+        moved = [v.extrapolation for v in velocities]
+        turns = [s.extrapolation if steered else 0.0 for s in steerings]
         if sigma > 0.0:
-            # The recurrence is sequential; each step is the per-cycle one (a float scan).
+            # The recurrence is sequential; each step is the per-cycle one (a float scan), and
+            # so is what the relaxed slip holds of the extrapolations (_relaxed_inputs).
             relaxed = []
             learned = self._relaxation.at if self._learned_lag else None
-            for row in zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
-                           slip_angle.tolist()):
-                transient = _relaxation_step(transient, *row,
-                                             learned(row[0])[0] if learned else sigma)
-                relaxed.append(transient[1:])
+            v_rate, s_rate = self._rates
+            for index, row in enumerate(zip(stamps, centre_speed.tolist(), slip_ratio.tolist(),
+                                            slip_angle.tolist(), velocities, steerings)):
+                v, st = row[4], row[5]
+                transient = _relaxation_step(
+                    transient, *row[:4], learned(row[0])[0] if learned else sigma,
+                    (v.horizon, v.stamp), (st.horizon, st.stamp) if steered else (0.0, 0.0))
+                relaxed.append(transient[1:3])
+                v_rate = _rate(moved[index], v.horizon, v.correlation) or v_rate
+                if turns[index]:
+                    s_rate = _rate((turns[index],), st.horizon, st.correlation) or s_rate
+                moved[index] = None
+                turns[index] = 0.0
+                if transient[3] is not None and v_rate is not None:
+                    weight = _relaxed_weight(FLOATS, transient[3][1:], v_rate[1])
+                    moved[index] = tuple(weight * x for x in v_rate[0])
+                if transient[4] is not None and s_rate is not None:
+                    turns[index] = _relaxed_weight(FLOATS, transient[4][1:],
+                                                   s_rate[1]) * s_rate[0][0]
+            self._rates = v_rate, s_rate
             model_ratio, model_angle = np.array(relaxed).T
+        extrapolated = [i for i, (m, t) in enumerate(zip(moved, turns)) if m is not None or t]
         if c.load_acceleration_window > 0.0:
             usable = np.isfinite(ax) & np.isfinite(ay)
             accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
@@ -1183,6 +1371,11 @@ class TireEstimator:
                                   c.pressure_exponent)
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
                                       (c.force_model_error * fz) ** 2)
+        if extrapolated:
+            cov = self._block_extrapolation(cov, extrapolated, moved, turns, fz, length,
+                                            mu_slide, angle, v_long, v_lat, wheel, model_ratio,
+                                            model_angle, bx if self._offset.enabled else None,
+                                            by if self._offset.enabled else None, (fx, fy, mz))
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1230,6 +1423,37 @@ class TireEstimator:
                 history.clear()
             history.extend(zip(stamps, centre_speed.tolist(), v_lat.tolist(), wheel.tolist()))
         return out
+
+    def _block_extrapolation(self, cov, rows, moved, turns, fz, length, mu_slide, angle,
+                             v_long, v_lat, wheel, model_ratio, model_angle, bx, by,
+                             wrench) -> tuple:
+        """
+        Return the block's covariance entries with the extrapolated cycles' ``rows`` added.
+
+        ``moved`` and ``turns`` the velocity covariance (None: none) and the steering variance
+        of each cycle, as the relaxed slip holds them.
+        """
+        c = self._config
+        at = np.array(rows)
+        velocity = np.array([moved[i] or _NO_VELOCITY_COVARIANCE for i in rows], dtype=float).T
+        turn = np.array([turns[i] for i in rows], dtype=float)
+        corrected = (v_long[at], v_lat[at]) if bx is None \
+            else (v_long[at] + bx[at], v_lat[at] + by[at])
+        fz_, length_, mu_ = fz[at], length[at], mu_slide[at]
+
+        def wrench_at(ratio, angle_):
+            return combined_slip_block(self._material, fz_, length_, c.contact_width,
+                                       c.tread_thickness, ratio, angle_, mu_,
+                                       c.pressure_exponent, c.camber, c.effective_radius)[:3]
+        added = self._extrapolation_added(
+            wrench_at, tuple(w[at] for w in wrench), tuple(velocity), turn, angle[at],
+            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS)
+        cov = list(cov)
+        for index, value in zip(_EXTRAPOLATED_INDICES, added):
+            entry = np.array(cov[index], dtype=float)
+            entry[at] = entry[at] + value
+            cov[index] = entry
+        return tuple(cov)
 
     def _cycle_patch(self, fz: float, length: float) -> ContactPatch:
         """Return the contact patch of a cycle's load [N] and length [m] (as :meth:`cycle`)."""
