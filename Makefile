@@ -24,7 +24,10 @@ export MPLBACKEND := Agg
 export OPENBLAS_NUM_THREADS ?= 1
 # Bytecode (and pytest's rewritten test modules) cached under build/, not beside the sources:
 # the tree stays clean, and the test workers and the processes they start (which import the
-# work tree) stop recompiling the package every time.
+# work tree) stop recompiling the package every time. pip installs without bytecode here
+# (PYTHONDONTWRITEBYTECODE is set in this environment), so setup compiles the whole
+# environment into that cache once (26 s of CPU): otherwise the first test run's three workers
+# and every process they start compiled numpy, scipy, rclpy, dask ... for themselves.
 export PYTHONPYCACHEPREFIX := $(abspath build/pycache)
 
 # The ros-jazzy-* wheels pinned here are the cp311 builds, and their CMake files name Python 3.11:
@@ -78,6 +81,9 @@ $(PKG_STAMP): $(MSGS_STAMP) $(PKG_SOURCES)
 	$(PIP) install --no-deps --no-build-isolation .
 	mkdir -p $(VENV)/lib/rubberfric_ros
 	for exe in $(EXECUTABLES); do ln -sf ../../bin/$$exe $(VENV)/lib/rubberfric_ros/$$exe; done
+	@echo '== setup: compiling the environment to bytecode in build/pycache'
+	$(PY) -m compileall -q -j 2 $(VENV_ABS)/lib/python$(REQUIRED_PYTHON)/site-packages \
+		$(abspath rubberfric_ros) > /dev/null
 	touch $@
 
 # Three workers (pytest-xdist) on two cores, a file to a worker: most tests wait on DDS or on
