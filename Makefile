@@ -24,11 +24,14 @@ export MPLBACKEND := Agg
 export OPENBLAS_NUM_THREADS ?= 1
 # Bytecode (and pytest's rewritten test modules) cached under build/, not beside the sources:
 # the tree stays clean, and the test workers and the processes they start (which import the
-# work tree) stop recompiling the package every time. pip installs without bytecode here
-# (PYTHONDONTWRITEBYTECODE is set in this environment), so setup compiles the whole
-# environment into that cache once (26 s of CPU): otherwise the first test run's three workers
-# and every process they start compiled numpy, scipy, rclpy, dask ... for themselves.
+# work tree) stop recompiling the package every time. Setup compiles the environment and the
+# work tree into that cache once, and collects the tests (pytest's rewritten modules): the first
+# run's three workers and every process they start would otherwise compile them for themselves.
 export PYTHONPYCACHEPREFIX := $(abspath build/pycache)
+# An environment that sets PYTHONDONTWRITEBYTECODE (this one does) would keep that cache empty:
+# every test worker and every process it starts would compile the work tree's package, and
+# pytest would rewrite every test module, on every run.
+unexport PYTHONDONTWRITEBYTECODE
 
 # The ros-jazzy-* wheels pinned here are the cp311 builds, and their CMake files name Python 3.11:
 # another Python fails late and obscurely, so say so in one line first.
@@ -84,6 +87,10 @@ $(PKG_STAMP): $(MSGS_STAMP) $(PKG_SOURCES)
 	@echo '== setup: compiling the environment to bytecode in build/pycache'
 	$(PY) -m compileall -q -j 2 $(VENV_ABS)/lib/python$(REQUIRED_PYTHON)/site-packages \
 		$(abspath rubberfric_ros) > /dev/null
+	@# pytest rewrites the test modules' asserts into bytecode of its own (into the same cache):
+	@# once here, not once per test worker in the first run.
+	@mkdir -p $(ROS_LOG_DIR)
+	$(PY) -m pytest --collect-only -q -p no:cacheprovider test > /dev/null
 	touch $@
 
 # Three workers (pytest-xdist) on two cores, a file to a worker: most tests wait on DDS or on
