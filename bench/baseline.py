@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""A module of the package as it was at another commit, imported beside today's (benchmarks)."""
+"""What the benchmarks share: a module as it was at another commit, and the best of N timings."""
 
 from __future__ import annotations
 
@@ -21,6 +21,7 @@ from pathlib import Path
 import subprocess
 import sys
 import tempfile
+import time
 from types import ModuleType
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -37,3 +38,13 @@ def module_at(rev: str, path: str, name: str) -> ModuleType:
     sys.modules[spec.name] = module          # its dataclasses look their module up
     spec.loader.exec_module(module)
     return module
+
+
+def best(function, repeat: int, clock=time.perf_counter) -> float:
+    """Return the least time [s] by ``clock`` (wall by default) of ``repeat`` calls."""
+    times = []
+    for _ in range(repeat):
+        start = clock()
+        function()
+        times.append(clock() - start)
+    return min(times)

@@ -34,9 +34,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 import sys
-import time
 
-from baseline import module_at
+from baseline import best, module_at
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -63,16 +62,6 @@ def inputs(count: int, seed: int = 1):
     mu = rng.uniform(0.3, 1.2, count)
     length = rng.uniform(0.12, 0.16, count)
     return s, alpha, mu, length
-
-
-def best(function, repeat: int) -> float:
-    """Return the best wall time [s] of ``repeat`` calls of ``function``."""
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:

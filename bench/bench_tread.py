@@ -37,7 +37,7 @@ from pathlib import Path
 import sys
 import time
 
-from baseline import module_at
+from baseline import best, module_at
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -79,16 +79,6 @@ def analyse_all(module, passes: list) -> list:
     return [module.analyse_profile(FILLED, p, L0, WIDTH, FZ, LENGTH) for p in passes]
 
 
-def best_cpu(function, repeat: int) -> float:
-    """Return the best CPU time [s] of ``repeat`` calls of ``function``."""
-    times = []
-    for _ in range(repeat):
-        start = time.process_time()
-        function()
-        times.append(time.process_time() - start)
-    return min(times)
-
-
 def main() -> int:
     """Print the table; return 0."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
@@ -104,8 +94,8 @@ def main() -> int:
     for samples in (32, 64, 128, 512):
         count = 200 if samples <= 64 else 20
         mine, theirs = profiles(tread, samples, count), profiles(old, samples, count)
-        t_old = best_cpu(lambda: analyse_all(old, theirs), args.repeat) / count
-        t_new = best_cpu(lambda: analyse_all(tread, mine), args.repeat) / count
+        t_old = best(lambda: analyse_all(old, theirs), args.repeat, time.process_time) / count
+        t_new = best(lambda: analyse_all(tread, mine), args.repeat, time.process_time) / count
         new, base = analyse_all(tread, mine), analyse_all(old, theirs)
         d_mu = max((abs(a.mu - b.mu) for a, b in zip(new, base)
                     if math.isfinite(a.mu) and math.isfinite(b.mu)), default=0.0)
