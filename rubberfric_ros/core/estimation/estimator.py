@@ -734,6 +734,11 @@ class TireEstimator:
         """Return the config in effect (a staged one applies at the next call)."""
         return self._config
 
+    @property
+    def staged(self) -> bool:
+        """Return whether a staged config waits to apply at the next call."""
+        return self._pending is not None
+
     def stage(self, config: EstimatorConfig) -> Optional[str]:
         """
         Validate ``config`` and stage it for the next cycle; return the reason if refused.

@@ -324,7 +324,12 @@ class TireChannel:
             if size >= self.block_min:
                 out.extend(self._run_block([self._waiting.popleft() for _ in range(size)]))
             else:
-                out.append(self._run(self._waiting.popleft()))
+                # The run's cycles are all ready and no pass is due between them, so they go
+                # one by one without asking again (asking per cycle walked the queue each
+                # time: quadratic in the cycles one velocity sample completes). A staged
+                # config applies at the first and may change what the others wait for.
+                for _ in range(1 if self.estimator.staged else max(size, 1)):
+                    out.append(self._run(self._waiting.popleft()))
 
     def _block_size(self) -> int:
         """
