@@ -250,27 +250,40 @@ def test_every_live_output_equals_the_offline_row(live, rows):
     _compare(*live, *rows)
 
 
-def test_one_node_serving_four_tires_gives_the_same_outputs(context, rows, tmp_path):
-    path = vehicle_yaml(tmp_path / 'vehicle.yaml')
-    node = EstimatorNode(context=context, cli_args=['--ros-args', '--params-file', str(path)],
+def _per_tire(tables):
+    """Return {tire: {'cycles': rows, 'passes': rows}} of Parquet bytes by table name."""
+    out = {}
+    for name, data in tables.items():
+        for row in pq.read_table(io.BytesIO(data)).to_pylist():
+            out.setdefault(row['tire'], {'cycles': [], 'passes': []})[name].append(row)
+    return out
+
+
+def test_one_node_serving_four_tires_gives_the_same_outputs(context, rows, tmp_path,
+                                                             bundled_offline):
+    # The bag's own vehicle.yaml, as a user runs it: with vehicle_mass, so the vehicle's load
+    # law learns across the four tires (rounds set by stamps), live as offline.
+    node = EstimatorNode(context=context,
+                         cli_args=['--ros-args', '--params-file', str(BAG / 'vehicle.yaml')],
                          parameter_overrides=OVERRIDES)
     if not node.has_parameter('tires'):
         node.destroy_node()
         pytest.skip('this node serves one tire (no tires parameter)')
+    assert node.get_parameter('vehicle_mass').value > 0.0
     table, frames = rows
-    offline_rows = {}
-    setup = vehicle_setup(path)
+    # The vehicle layout of the per-tire parameters gives the per-tire layout's rows.
+    path = vehicle_yaml(tmp_path / 'vehicle.yaml')
     cycles, passes = io.BytesIO(), io.BytesIO()
-    offline.evaluate_bag(BAG, setup, cycles, passes)
-    for name, sink in (('cycles', cycles), ('passes', passes)):
-        data = pq.read_table(io.BytesIO(sink.getvalue())).to_pylist()
-        for tire in TIRES:
-            offline_rows.setdefault(tire, {})[name] = [r for r in data if r['tire'] == tire]
-    # The vehicle layout gives the rows of the per-tire layout, and the live node gives them.
+    offline.evaluate_bag(BAG, vehicle_setup(path), cycles, passes)
+    same_layout = _per_tire({'cycles': cycles.getvalue(), 'passes': passes.getvalue()})
     for tire in TIRES:
         for name in ('cycles', 'passes'):
-            assert _same_rows(offline_rows[tire][name], table[tire][name]), (tire, name)
-    _compare(*_replay(context, {'': node}), offline_rows, frames)
+            assert _same_rows(same_layout[tire][name], table[tire][name]), (tire, name)
+    result = bundled_offline(BAG.name)           # the bag's vehicle.yaml
+    learned = _per_tire({'cycles': result['cycles'], 'passes': result['passes']})
+    # The mass must matter here, or this would only repeat the per-tire comparison.
+    assert not all(_same_rows(learned[t]['cycles'], table[t]['cycles']) for t in TIRES)
+    _compare(*_replay(context, {'': node}), learned, frames)
 
 
 def _same_rows(a, b):
