@@ -259,8 +259,8 @@ def _per_tire(tables):
     return out
 
 
-def test_one_node_serving_four_tires_gives_the_same_outputs(context, rows, tmp_path,
-                                                             bundled_offline):
+def test_one_node_serving_four_tires_gives_the_same_outputs(
+        context, rows, tmp_path, bundled_offline):
     # The bag's own vehicle.yaml, as a user runs it: with vehicle_mass, so the vehicle's load
     # law learns across the four tires (rounds set by stamps), live as offline.
     node = EstimatorNode(context=context,
