@@ -39,24 +39,12 @@ import time
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from baseline import module_at  # noqa: E402
+from bench_node import four_tire_parameters, TIRES  # noqa: E402
 import numpy as np  # noqa: E402
 from rubberfric_ros.core.estimation import vehicle  # noqa: E402
 from rubberfric_ros.core.estimation.estimator import SteeringSample, VelocitySample  # noqa: E402
 
 BASELINE = '16b517c'
-TIRES = ('fl', 'fr', 'rl', 'rr')
-
-
-def parameters() -> dict:
-    """Return one vehicle's parameters for four tires (front wheels steer)."""
-    values: dict = {'tires': list(TIRES)}
-    for tire in TIRES:
-        front = tire.startswith('f')
-        values.update({f'{tire}.wheel_joint': f'wheel_{tire}',
-                       f'{tire}.steering_joint': f'steer_{tire}' if front else '',
-                       f'{tire}.wheel_x': 1.3 if front else -1.3,
-                       f'{tire}.wheel_y': 0.8 if tire.endswith('l') else -0.8})
-    return values
 
 
 def inputs(count: int) -> list:
@@ -72,7 +60,7 @@ def inputs(count: int) -> list:
 
 def run(module, messages: list) -> tuple[float, float, list]:
     """Return (CPU per velocity step, per other step [s], the cycles' outputs) of one run."""
-    estimator = module.VehicleEstimator.from_parameters(parameters(), TIRES)
+    estimator = module.VehicleEstimator.from_parameters(four_tire_parameters(), TIRES)
     clock = time.thread_time
     steps: dict = {True: 0.0, False: 0.0}
     counts = {True: 0, False: 0}
