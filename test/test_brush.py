@@ -377,3 +377,72 @@ def test_scalar_camber_path_matches_the_array_path_on_a_grid(mat):
                                       camber=float(gamma[i]), mu=mu)
             assert float(one.fy) == pytest.approx(float(many.fy[i]), rel=1e-9, abs=1e-9)
             assert float(one.fx) == pytest.approx(float(many.fx[i]), rel=1e-9, abs=1e-9)
+
+
+# --- slip derivatives in closed form (I8) ---------------------------------------------------
+
+def _wrench(mat, patch, s, alpha, mu):
+    return np.array(brush.combined_slip_floats(mat, patch, s, alpha, mu=mu, strain_cap=False)[:3])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(ALL), st.sampled_from([2.0, 1.3, 4.0]),
+       st.floats(1500.0, 6000.0), st.floats(0.08, 0.2), st.floats(0.3, 1.5),
+       st.floats(1e-4, 0.4), st.sampled_from([1.0, -1.0]), st.floats(-0.25, 0.25))
+def test_slip_derivatives_equal_central_differences_of_the_model(mat, n, fz, length, mu,
+                                                                 s_size, sign, alpha):
+    # Away from s = 0, where s_a = tan(alpha) (1 - s) changes its law (a kink): there the
+    # closed form is the forward derivative and a central difference the mean of both sides.
+    s = sign * s_size
+    patch = ContactPatch.trusted(fz, 1.0, 0.2, length, 0.008, 0.3, n)
+    u_b = brush.combined_slip_floats(mat, patch, s, alpha, mu=mu, strain_cap=False)[3]
+    d = np.array(brush.slip_derivatives(mat, fz, length, 0.2, 0.008, s, alpha, mu, u_b, n))
+    h = 1e-7
+    ds = (_wrench(mat, patch, s + h, alpha, mu) - _wrench(mat, patch, s - h, alpha, mu)) / (2 * h)
+    da = (_wrench(mat, patch, s, alpha + h, mu) - _wrench(mat, patch, s, alpha - h, mu)) / (2 * h)
+    differences = np.concatenate([ds, da])
+    # Scale of each entry: the largest force derivative, and that times l for the moment's.
+    scale = max(np.max(np.abs(differences[[0, 1, 3, 4]])), 1.0) * np.array([1, 1, length] * 2)
+    assert np.all(np.abs(d - differences) <= 1e-6 * scale), (d, differences)
+
+
+def test_slip_derivatives_of_a_block_equal_the_float_ones():
+    rng = np.random.default_rng(3)
+    count = 40
+    fz, length = rng.uniform(1500, 6000, count), rng.uniform(0.08, 0.2, count)
+    mu, s = rng.uniform(0.3, 1.5, count), rng.uniform(-0.3, 0.3, count)
+    alpha = rng.uniform(-0.2, 0.2, count)
+    s[:3], alpha[:3] = 0.0, (0.0, 0.01, -0.01)          # zero slip, and s = 0 exactly
+    for n in (2.0, 3.0):
+        u_b = np.array([brush.combined_slip_floats(
+            FILLED, ContactPatch.trusted(f, 1.0, 0.2, x, 0.008, 0.3, n), a, b, mu=m,
+            strain_cap=False)[3] for f, x, a, b, m in zip(fz, length, s, alpha, mu)])
+        block = brush.slip_derivatives(FILLED, fz, length, 0.2, 0.008, s, alpha, mu, u_b, n)
+        for k in range(count):
+            one = brush.slip_derivatives(FILLED, float(fz[k]), float(length[k]), 0.2, 0.008,
+                                         float(s[k]), float(alpha[k]), float(mu[k]),
+                                         float(u_b[k]), n)
+            for a, b in zip(block, one):
+                assert abs(a[k] - b) <= 1e-12 * max(abs(b), 1.0), (n, k, a[k], b)
+
+
+def test_slip_derivatives_at_zero_slip_and_in_full_sliding_are_the_hand_derived_ones():
+    length, width, l0, fz, mu = 0.12, 0.2, 0.008, 3000.0, 1.0
+    mu0 = FILLED.mu0
+    d = brush.slip_derivatives(FILLED, fz, length, width, l0, 0.0, 0.0, mu, 1.0)
+    # Linear limit: F = mu0 w l^2 S / (2 L0) along the slip, M = -mu0 w l^3 S_a / (12 L0).
+    stiffness = mu0 * width * length ** 2 / (2 * l0)
+    assert d[0] == pytest.approx(stiffness, rel=1e-12)
+    assert d[4] == pytest.approx(stiffness, rel=1e-12)
+    assert d[5] == pytest.approx(-mu0 * width * length ** 3 / (12 * l0), rel=1e-12)
+    assert d[1] == d[2] == d[3] == 0.0
+    # Full sliding in pure longitudinal slip: F = mu Fz along s whatever S, so dFx/ds = 0 and
+    # turning the slip by d s_a turns the force by d s_a / S: dFy/dalpha = mu Fz / s.
+    s = 0.5
+    patch = ContactPatch.trusted(fz, 1.0, width, length, l0, 0.3, 2.0)
+    u_b = brush.combined_slip_floats(FILLED, patch, s, 0.0, mu=mu, strain_cap=False)[3]
+    assert u_b == 0.0
+    d = brush.slip_derivatives(FILLED, fz, length, width, l0, s, 0.0, mu, u_b)
+    assert abs(d[0]) <= 1e-9 * fz
+    # d s_a / d alpha = (1 - s) at alpha = 0.
+    assert d[4] == pytest.approx(mu * fz / s * (1 - s), rel=1e-12)

@@ -49,7 +49,7 @@ from scipy.special import cython_special, hyp2f1 as _hyp2f1
 
 __all__ = ['BrushResult', 'CombinedResult', 'ContactPatch', 'Sensitivity', 'adhesion_strain_cap',
            'breakaway', 'camber_force', 'combined_slip', 'combined_slip_block',
-           'combined_slip_floats', 'linear_stiffness', 'sensitivity_block',
+           'combined_slip_floats', 'linear_stiffness', 'sensitivity_block', 'slip_derivatives',
            'longitudinal_force', 'lateral_force', 'sensitivity', 'stress_profile']
 
 # Grid used to bracket the first breakaway root when tau(g)/g is not monotone increasing. For
@@ -242,6 +242,15 @@ class _FloatOps:
         return active and not done
 
     running = staticmethod(bool)
+    tan = staticmethod(math.tan)
+    hypot = staticmethod(math.hypot)
+    expm1 = staticmethod(math.expm1)
+    log1p = staticmethod(math.log1p)
+    hyp2f1 = staticmethod(_hyp2f1_f)
+
+    @staticmethod
+    def shares(u, n):
+        return _share_f(u, n), _moment_share_f(u, n)
 
 
 class _ArrayOps:
@@ -262,6 +271,18 @@ class _ArrayOps:
         return active & ~done
 
     running = staticmethod(np.any)
+    tan = staticmethod(np.tan)
+    hypot = staticmethod(np.hypot)
+    expm1 = staticmethod(np.expm1)
+    log1p = staticmethod(np.log1p)
+    hyp2f1 = staticmethod(_hyp2f1)
+
+    @staticmethod
+    def shares(u, n):
+        pairs = [(_share_f(v, n), _moment_share_f(v, n)) for v in np.ravel(u).tolist()]
+        share, moment = (np.array(col, dtype=float) for col in zip(*pairs)) if pairs \
+            else (np.zeros(0), np.zeros(0))
+        return share.reshape(np.shape(u)), moment.reshape(np.shape(u))
 
 
 _FLOAT_OPS = _FloatOps()
@@ -1165,6 +1186,86 @@ def combined_slip_block(material: LopezPamies, normal_load, length, width: float
     fy = np.where(moving, force * sin_t, 0.0)
     mz = np.where(moving, moment * sin_t, 0.0)
     return fx, fy, mz, np.where(moving, u, 1.0)
+
+
+def slip_derivatives(material: LopezPamies, normal_load, length, width: float,
+                     tread_thickness: float, slip_ratio, slip_angle, mu, adhesion_fraction,
+                     pressure_exponent: float = gim.PARABOLA) -> tuple:
+    """
+    Return d(Fx, Fy, Mz)/d(slip ratio) and d(Fx, Fy, Mz)/d(slip angle) of the model (I8).
+
+    Of :func:`combined_slip_floats` without camber, in closed form: floats for one cycle,
+    arrays for a block. ``normal_load`` [N], ``length`` [m], ``slip_ratio`` [-],
+    ``slip_angle`` [rad], ``mu`` [-] and ``adhesion_fraction`` u_b [-] (the breakaway of the
+    same cycle's model run) per cycle; ``width``, ``tread_thickness`` [m] and the pressure
+    exponent the tire's. The force magnitude F(S) and moment M(S) depend on the combined slip
+    S = |(s, s_a)| through c = S l / L0 only: as in :func:`sensitivity`, the breakaway's move
+    changes nothing (the adhesion stress is mu p there), so with g_b = c u_b, W and I the
+    integrals of tau and of tau g up to g_b,
+
+        dF/dS = (l / L0) w l (g_b tau(g_b) - W) / c^2
+        dM/dS = (l / L0) w l^2 ((g_b tau(g_b) - W) / (2 c^2) - (g_b^2 tau(g_b) - 2 I) / c^3)
+
+    and Fx = F s / S, Fy = F s_a / S, Mz = M s_a / S with s_a = tan(alpha) (1 - s) for s > 0
+    (tan(alpha) otherwise) give the slip derivatives; below a combined slip of 1e-100 the
+    linear limits dF/dS = F / S = K_s, dM/dS = M / S = -w l^3 mu0 / (12 L0). Returns
+    (dFx/ds, dFy/ds, dMz/ds [N, N, N m], dFx/da, dFy/da, dMz/da [N/rad, N/rad, N m/rad]).
+    """
+    floats = isinstance(slip_ratio, _FLOATS)
+    ops = _FLOAT_OPS if floats else _ARRAYS
+    where = ops.where
+    s, alpha, u = slip_ratio, slip_angle, adhesion_fraction
+    fz, length, mu = normal_load, length, mu
+    if not floats:
+        s, alpha, u, fz, length, mu = (np.asarray(v, dtype=float)
+                                       for v in (s, alpha, u, fz, length, mu))
+    t = ops.tan(alpha)
+    ahead = s > 0.0
+    sa = t * where(ahead, 1.0 - s, 1.0)
+    # The forward derivative at s = 0, where s_a changes its law.
+    dsa_ds = where(s >= 0.0, -t, 0.0)
+    dsa_da = (1.0 + t * t) * where(ahead, 1.0 - s, 1.0)
+    magnitude = ops.hypot(s, sa)
+    moving = magnitude >= _TINY_SLIP
+    safe = where(moving, magnitude, 1.0)
+    c = safe * length / tread_thickness
+    g = c * u
+    x = g * g / 3.0
+    energy = tau = moment_integral = 0.0
+    for m, a in material._terms():
+        energy = energy + 1.5 * m / a * ops.expm1(a * ops.log1p(x))
+        tau = tau + m * (1.0 + x) ** (a - 1.0) * g
+        moment_integral = moment_integral + m * g ** 3 / 3.0 * (
+            1.0 if a == 1.0 else ops.hyp2f1(1.0 - a, 1.5, 2.5, -x))
+    if pressure_exponent == gim.PARABOLA:
+        share = 1.0 - 3.0 * u * u + 2.0 * u * u * u
+        moment_share = -1.5 * (u * (1.0 - u)) ** 2
+    else:
+        share, moment_share = ops.shares(u, pressure_exponent)
+    mu_fz = mu * fz
+    lever = length / tread_thickness
+    excess = g * tau - energy
+    force = width * length * energy / c + mu_fz * share
+    moment = width * length * length * (energy / (2.0 * c) - moment_integral / (c * c)) \
+        + length * mu_fz * moment_share
+    d_force = lever * width * length * excess / (c * c)
+    d_moment = lever * width * length * length * (
+        excess / (2.0 * c * c) - (g * g * tau - 2.0 * moment_integral) / (c * c * c))
+    linear = material.mu0 * width * length * length / (2.0 * tread_thickness)
+    linear_moment = -material.mu0 * width * length ** 3 / (12.0 * tread_thickness)
+    d_force = where(moving, d_force, linear)
+    d_moment = where(moving, d_moment, linear_moment)
+    per_force = where(moving, force / safe, linear)
+    per_moment = where(moving, moment / safe, linear_moment)
+    cos_t = where(moving, s / safe, 1.0)
+    sin_t = where(moving, sa / safe, 0.0)
+    cross, cross_m = (d_force - per_force) * cos_t * sin_t, (d_moment - per_moment) * cos_t * sin_t
+    fx_sa = cross
+    fy_sa = d_force * sin_t * sin_t + per_force * cos_t * cos_t
+    mz_sa = d_moment * sin_t * sin_t + per_moment * cos_t * cos_t
+    fx_s = d_force * cos_t * cos_t + per_force * sin_t * sin_t
+    return (fx_s + dsa_ds * fx_sa, cross + dsa_ds * fy_sa, cross_m + dsa_ds * mz_sa,
+            dsa_da * fx_sa, dsa_da * fy_sa, dsa_da * mz_sa)
 
 
 def sensitivity_block(normal_load, length, slip_ratio, slip_angle, mu, adhesion_fraction,
