@@ -85,6 +85,7 @@ from rubberfric_ros.core.friction.viscoelastic import PayneFSLS
 from rubberfric_ros.core.friction.wlf import WLF
 from rubberfric_ros.core.tire.brush import (combined_slip_block, combined_slip_floats,
                                             ContactPatch, sensitivity, sensitivity_block)
+from rubberfric_ros.core.tire.brush import slip_derivatives as brush_slip_derivatives
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
 
 __all__ = ['Status', 'EstimatorConfig', 'VelocitySample', 'SteeringSample', 'Wrench',
@@ -1151,9 +1152,11 @@ class TireEstimator:
             def wrench_at(ratio, angle_):
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
-            added = self._extrapolation_added(
-                wrench_at, (fx, fy, mz), moved, turn, angle, corrected, wheel_speed,
-                model_ratio, model_angle, FLOATS)
+            derivatives = self._slip_derivatives(
+                wrench_at, (fx, fy, mz), patch.normal_load, patch.length, mu_slide, model_ratio,
+                model_angle, adhesion, FLOATS)
+            added = self._extrapolation_added(derivatives, moved, turn, angle, corrected,
+                                              wheel_speed, FLOATS)
             entries = list(_COVARIANCE_VALUES(cov))
             for index, value in zip(_EXTRAPOLATED_INDICES, added):
                 entries[index] += value
@@ -1198,20 +1201,37 @@ class TireEstimator:
             turn = _relaxed_weight(FLOATS, memory[4][1:], s_rate[1]) * s_rate[0][0]
         return moved, turn
 
-    def _extrapolation_added(self, wrench, base, velocity, steering, angle, corrected,
-                             wheel_speed, model_ratio, model_angle, ops) -> tuple:
+    def _slip_derivatives(self, wrench, base, fz, length, mu, model_ratio, model_angle,
+                          adhesion, ops) -> tuple:
+        """
+        Return the model's slip derivatives at the cycle's slip (:func:`brush.slip_derivatives`).
+
+        In closed form from the cycle's load ``fz`` [N], contact length ``length`` [m],
+        friction ``mu`` [-], model slip and breakaway ``adhesion`` [-]; with camber, whose
+        thrust the closed form leaves out, forward differences of ``wrench(ratio, angle)``,
+        the model's (Fx, Fy, Mz) at this cycle's load and friction, from ``base``, its value at
+        the cycle's slip: floats for one cycle (``ops`` FLOATS), arrays for a block (ARRAYS).
+        """
+        c = self._config
+        if c.camber != 0.0:
+            return slip_derivatives(wrench, model_ratio, model_angle, base, ops)
+        return brush_slip_derivatives(self._material, fz, length, c.contact_width,
+                                      c.tread_thickness, model_ratio, model_angle, mu, adhesion,
+                                      c.pressure_exponent)
+
+    def _extrapolation_added(self, derivatives, velocity, steering, angle, corrected,
+                             wheel_speed, ops) -> tuple:
         """
         Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
 
-        ``wrench(ratio, angle)`` the model's (Fx, Fy, Mz) at this cycle's load and friction,
-        ``base`` its value at the cycle's slip; ``velocity`` the body velocity's packed
-        covariance (None: zeros), ``steering`` the angle's variance [rad^2]; ``corrected`` the
-        wheel-frame velocity the model's slip is taken at [m/s]: floats for one cycle (``ops``
-        FLOATS), arrays for a block (ARRAYS, :meth:`cycle_block`), the one place both paths
-        compute it (:func:`~.covariance.extrapolation_covariance`).
+        ``derivatives`` the model's at the cycle's slip (:meth:`_slip_derivatives`);
+        ``velocity`` the body velocity's packed covariance (None: zeros), ``steering`` the
+        angle's variance [rad^2]; ``corrected`` the wheel-frame velocity the model's slip is
+        taken at [m/s]: floats for one cycle (``ops`` FLOATS), arrays for a block (ARRAYS,
+        :meth:`cycle_block`), the one place both paths compute it
+        (:func:`~.covariance.extrapolation_covariance`).
         """
         c = self._config
-        derivatives = slip_derivatives(wrench, model_ratio, model_angle, base, ops)
         velocity = _NO_VELOCITY_COVARIANCE if velocity is None else velocity
         return extrapolation_covariance(
             velocity, steering, c.wheel_x, c.wheel_y, angle, corrected[0], corrected[1],
@@ -1380,7 +1400,8 @@ class TireEstimator:
             cov = self._block_extrapolation(cov, extrapolated, moved, turns, fz, length,
                                             mu_slide, angle, v_long, v_lat, wheel, model_ratio,
                                             model_angle, bx if self._offset.enabled else None,
-                                            by if self._offset.enabled else None, (fx, fy, mz))
+                                            by if self._offset.enabled else None, (fx, fy, mz),
+                                            adhesion)
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1431,7 +1452,7 @@ class TireEstimator:
 
     def _block_extrapolation(self, cov, rows, moved, turns, fz, length, mu_slide, angle,
                              v_long, v_lat, wheel, model_ratio, model_angle, bx, by,
-                             wrench) -> tuple:
+                             wrench, adhesion) -> tuple:
         """
         Return the block's covariance entries with the extrapolated cycles' ``rows`` added.
 
@@ -1450,9 +1471,11 @@ class TireEstimator:
             return combined_slip_block(self._material, fz_, length_, c.contact_width,
                                        c.tread_thickness, ratio, angle_, mu_,
                                        c.pressure_exponent, c.camber, c.effective_radius)[:3]
-        added = self._extrapolation_added(
-            wrench_at, tuple(w[at] for w in wrench), tuple(velocity), turn, angle[at],
-            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS)
+        derivatives = self._slip_derivatives(
+            wrench_at, tuple(w[at] for w in wrench), fz_, length_, mu_, model_ratio[at],
+            model_angle[at], adhesion[at], ARRAYS)
+        added = self._extrapolation_added(derivatives, tuple(velocity), turn, angle[at],
+                                          corrected, wheel[at], ARRAYS)
         cov = list(cov)
         for index, value in zip(_EXTRAPOLATED_INDICES, added):
             entry = np.array(cov[index], dtype=float)
