@@ -61,7 +61,8 @@ def _row(cal) -> str:
             f'{show(1e3 * cal.effective_radius, 1e3 * cal.effective_radius_std, 2):>16}  '
             f'{show(cal.relaxation_length, cal.relaxation_length_std, 3):>14}  '
             f'{show(cal.static_friction, cal.static_friction_std, 3):>14}  '
-            f'{show(cal.sliding_fall, cal.sliding_fall_std, 3):>14}')
+            f'{show(cal.sliding_fall, cal.sliding_fall_std, 3):>14}  '
+            f'{show(cal.pressure_tilt, cal.pressure_tilt_std, 3):>14}')
 
 
 def run(args) -> int:
@@ -119,7 +120,8 @@ def run(args) -> int:
     partial.replace(out)
     sys.stdout.write(f'{"tire":6} {"passes":>7}  {"load-law slope":>16}  {"static Fz [N]":>14}  '
                      f'{"c1 [N s2/m]":>12}  {"c2 [N s2/m]":>12}  {"tread gain":>14}  '
-                     f'{"R_e [mm]":>16}  {"sigma [m]":>14}  {"mu static":>14}  {"fall f":>14}\n')
+                     f'{"R_e [mm]":>16}  {"sigma [m]":>14}  {"mu static":>14}  {"fall f":>14}  '
+                     f'{"tilt k0":>14}\n')
     for cal in learned.values():
         sys.stdout.write(_row(cal) + '\n')
     mass = next(iter(learned.values())).vehicle_mass if learned else math.nan

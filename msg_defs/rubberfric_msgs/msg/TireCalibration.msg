@@ -29,3 +29,8 @@ float64 static_friction_std     # [-]
 # mu(v) = mu_s (1 - (f0 + sliding_fall) h(v)): h and f0 of mu_fall_shape (docs/models.md I12)
 float64 sliding_fall            # fall with sliding speed beyond f0, as mu_fall reads it [-]
 float64 sliding_fall_std        # [-]
+# p ~ (1 - |2u - 1|^n)(1 + k (1 - 2u)), k = pressure_tilt + pressure_tilt_speed |V| (I15)
+float64 pressure_tilt           # forward lean k0 of the contact pressure at rest [-]
+float64 pressure_tilt_std       # [-]
+float64 pressure_tilt_speed     # rise k1 of the lean with the rolling speed [s/m]
+float64 pressure_tilt_speed_std # [s/m]

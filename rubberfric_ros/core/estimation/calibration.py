@@ -20,7 +20,8 @@ standard deviation; NaN for what is not learned): the vehicle mass and each tire
 slope (:mod:`.load_law`, with ``vehicle_mass``), the static load and the load transfer of the
 load filter, the static friction level and the fall of the sliding friction with sliding
 speed (I12), the tread sensor's gain (with ``tread_gain_std`` above 0), the rolling radius and
-the relaxation length (I13, I14, with their ``_std`` above 0), and the relative bias
+the relaxation length (I13, I14, with their ``_std`` above 0), the pressure's forward lean
+(I15, with ``pressure_tilt_std`` above 0), and the relative bias
 of the friction passes. :func:`calibrated_parameters`
 turns it into the parameters a node starts from (the slope, the transfer, the fall and the
 mass as the new priors, their standard deviations as the new prior widths), which
@@ -73,6 +74,10 @@ class TireCalibration:
     static_friction_std: float = _NAN
     sliding_fall: float = _NAN
     sliding_fall_std: float = _NAN
+    pressure_tilt: float = _NAN
+    pressure_tilt_std: float = _NAN
+    pressure_tilt_speed: float = _NAN
+    pressure_tilt_speed_std: float = _NAN
 
     def as_dict(self) -> dict:
         """Return the fields as a plain dict."""
@@ -134,6 +139,11 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
             # Beyond the basis's own prior, as the parameter mu_fall reads it.
             values.update(sliding_fall=fall - config.fall_shape().prior_fall,
                           sliding_fall_std=_std(fall_variance))
+        k0, k0_variance, k1, k1_variance = estimator.pressure_tilt()
+        if math.isfinite(k0_variance):
+            # The pressure's forward lean and its rise with speed (I15).
+            values.update(pressure_tilt=k0, pressure_tilt_std=_std(k0_variance),
+                          pressure_tilt_speed=k1, pressure_tilt_speed_std=_std(k1_variance))
         out[name] = TireCalibration(name, stamp, passes, **values)
     return out
 
@@ -148,7 +158,8 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
     the tread's; the static level is the road's and is not kept), the tread sensor's gain
     (``tread_gain``, ``tread_gain_std``), the rolling radius (``effective_radius``,
     ``effective_radius_std``), the relaxation length (``relaxation_length``,
-    ``relaxation_length_std``), and ``vehicle_mass`` under
+    ``relaxation_length_std``), the pressure's lean (``pressure_tilt``,
+    ``pressure_tilt_speed`` and their ``_std``), and ``vehicle_mass`` under
     the node (key ``None``) when it was learned.
     """
     out: dict = {}
@@ -176,6 +187,13 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
             # The fall is the tread's (the road's level is not: it is not kept).
             own['mu_fall'] = float(min(max(cal.sliding_fall, -2.0), 2.0))
             own['mu_fall_std'] = float(min(max(cal.sliding_fall_std, 1e-4), 5.0))
+        if math.isfinite(cal.pressure_tilt) and math.isfinite(cal.pressure_tilt_std):
+            # The tire's pressure lean: it restarts where it was, as sure as it was.
+            own['pressure_tilt'] = float(min(max(cal.pressure_tilt, -0.9), 0.9))
+            own['pressure_tilt_std'] = float(min(max(cal.pressure_tilt_std, 1e-4), 0.9))
+            own['pressure_tilt_speed'] = float(min(max(cal.pressure_tilt_speed, -0.05), 0.05))
+            own['pressure_tilt_speed_std'] = float(min(max(cal.pressure_tilt_speed_std, 1e-6),
+                                                       0.05))
         out[name] = own
         if math.isfinite(cal.vehicle_mass):
             out[None] = {'vehicle_mass': float(cal.vehicle_mass)}

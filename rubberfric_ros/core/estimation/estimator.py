@@ -72,6 +72,7 @@ from rubberfric_ros.core.estimation.kinematics import (slip_state, slip_state_fl
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
                                                      law_variance, LawSchedule, LoadMeasurement)
 from rubberfric_ros.core.estimation.params import check_value, PARAMETERS, PARAMETERS_BY_NAME
+from rubberfric_ros.core.estimation.pressure import pass_tilt, TiltFilter, tilt_moments
 from rubberfric_ros.core.estimation.relaxation import RelaxationFilter, relaxed_slip
 from rubberfric_ros.core.estimation.tread import (adhesion_centre, adhesion_slopes,
                                                   analyse_profile,
@@ -117,6 +118,8 @@ _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
 _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
                 'effective_radius_std', 'effective_radius_walk')
 _RELAXATION_INPUTS = ('relaxation_length', 'relaxation_length_std', 'relaxation_length_walk')
+_TILT_INPUTS = ('pressure_tilt', 'pressure_tilt_speed', 'pressure_tilt_std',
+                'pressure_tilt_speed_std', 'pressure_tilt_walk', 'pressure_exponent')
 # The relaxation length's learning (I14): what the lateral slip of a cycle is not known better
 # than beyond what the states of the filter take up [rad] (the velocity sensor's noise, some
 # mm/s at 10-30 m/s, averaged over the lag), plus a share of the slip (a leading edge that
@@ -258,6 +261,11 @@ class EstimatorConfig:
     tread_gain_walk: float = _DEFAULTS['tread_gain_walk']
     effective_radius_std: float = _DEFAULTS['effective_radius_std']
     effective_radius_walk: float = _DEFAULTS['effective_radius_walk']
+    pressure_tilt: float = _DEFAULTS['pressure_tilt']
+    pressure_tilt_speed: float = _DEFAULTS['pressure_tilt_speed']
+    pressure_tilt_std: float = _DEFAULTS['pressure_tilt_std']
+    pressure_tilt_speed_std: float = _DEFAULTS['pressure_tilt_speed_std']
+    pressure_tilt_walk: float = _DEFAULTS['pressure_tilt_walk']
     relaxation_length_std: float = _DEFAULTS['relaxation_length_std']
     relaxation_length_walk: float = _DEFAULTS['relaxation_length_walk']
     relaxation_source: str = _DEFAULTS['relaxation_source']
@@ -693,6 +701,9 @@ class PreparedPass:
     slopes: Optional[tuple] = None
     lateral: bool = False
     adhesion_centre: float = math.nan
+    # (rolling speed [m/s], the tilt k the pass was inverted with and its variance, the
+    # sliding zone's TiltMoments or None, the strain noise variance [-]; I15)
+    tilt: tuple = (math.nan, 0.0, math.nan, None, 0.0)
 
 
 class TireEstimator:
@@ -815,6 +826,14 @@ class TireEstimator:
             # it is weighed with, on the cycles after it too (None: none yet).
             self._rates = (None, None)
         self._learned_lag = config.relaxation_source == 'learned' and self._relaxation.enabled
+        if old is None or any(getattr(config, n) != getattr(old, n) for n in _TILT_INPUTS):
+            # The pressure's lean (I15): learned only with a prior width for k0.
+            self._tilt = TiltFilter((config.pressure_tilt, config.pressure_tilt_speed),
+                                    (config.pressure_tilt_std,
+                                     config.pressure_tilt_speed_std
+                                     if config.pressure_tilt_std > 0.0 else 0.0),
+                                    config.pressure_tilt_walk)
+            self.tilt_updates: Counter = Counter()
 
     def _apply_pending(self) -> None:
         if self._pending is not None:
@@ -831,6 +850,7 @@ class TireEstimator:
         self._gain.reset()
         self._radius.reset()
         self._relaxation.reset()
+        self._tilt.reset()
         self._slip_history.clear()
         self._cycle_inputs.clear()
         self._transient = None
@@ -954,6 +974,18 @@ class TireEstimator:
         self._apply_pending()
         sigma, variance = self._relaxation.at(stamp)
         return sigma, variance if self._relaxation.enabled else math.nan
+
+    def pressure_tilt(self, stamp: float = math.inf) -> tuple[float, float, float, float]:
+        """
+        Return the pressure's lean (k0, its variance, k1 [s/m], its variance) at ``stamp`` (I15).
+
+        The variances are NaN when the lean is not learned (``pressure_tilt_std`` 0).
+        """
+        self._apply_pending()
+        x, p = self._tilt.at(stamp)
+        if not self._tilt.enabled:
+            return float(x[0]), math.nan, float(x[1]), math.nan
+        return float(x[0]), float(p[0, 0]), float(x[1]), float(p[1, 1])
 
     def velocity_offset(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the estimated wheel-velocity offset (v_long, v_lat) [m/s] at ``stamp`` (I10)."""
@@ -1534,10 +1566,19 @@ class TireEstimator:
                 and fz > 0.0 else 0.0
         # The sensor reports G times the deformation: taken out before anything uses it.
         gain = self._gain.at(stamp)[0]
-        result = analyse_profile(self._material, scaled_profile(profile, gain),
-                                 c.tread_thickness, c.contact_width, fz, length,
-                                 c.pressure_exponent, self._noise_correlation(),
-                                 2.0 * c.unloaded_radius)
+        scaled = scaled_profile(profile, gain)
+        tilt, tilt_variance, speed = 0.0, math.nan, math.nan
+        if self._tilt.enabled or c.pressure_tilt != 0.0 or c.pressure_tilt_speed != 0.0:
+            # The lean at the rolling speed of the pass's cycle (I15).
+            inputs = self._cycle_at(stamp)
+            speed = abs(inputs[1][0]) if inputs is not None else 0.0
+            tilt, tilt_variance = self._tilt.tilt(stamp, speed)
+        result = analyse_profile(self._material, scaled, c.tread_thickness, c.contact_width,
+                                 fz, length, c.pressure_exponent, self._noise_correlation(),
+                                 2.0 * c.unloaded_radius, tilt)
+        moments = None
+        if self._tilt.enabled and result.status == TreadStatus.OK:
+            moments = self._tilt_moments(scaled, result)
         slopes = None
         centre = math.nan
         if (self._gain.enabled or self._radius.enabled or self._relaxation.enabled) \
@@ -1560,7 +1601,8 @@ class TireEstimator:
                                         result.reason, result, '', measured),
                             measured_variance, fz, pressure_variance, calibrated, slopes,
                             bool(np.any(np.asarray(profile.lateral, dtype=float) != 0.0)),
-                            centre)
+                            centre, (speed, tilt, tilt_variance, moments,
+                                     scaled.variance / c.tread_thickness ** 2))
 
     def apply_pass(self, prepared: 'PreparedPass') -> str:
         """
@@ -1592,12 +1634,16 @@ class TireEstimator:
                     stamp, prepared.calibrated_load, prepared.measured_variance, acceleration,
                     load.coefficients[1:]))
         self._pool_noise(profile.moments)
-        update = self._update_friction(stamp, profile, prepared.pressure_variance)
+        share = 1.0
+        if self._tilt.enabled and math.isfinite(prepared.tilt[0]):
+            share = self._tilt.remaining(stamp, prepared.tilt[0])
+        update = self._update_friction(stamp, profile, prepared.pressure_variance, share)
         if update:
             self._observe('level', stamp, self._friction)
         self._update_offset(stamp, profile)
         self._update_gain(stamp, prepared)
         self._update_relaxation(stamp, prepared)
+        self._update_tilt(stamp, prepared)
         return update
 
     def _observe(self, kind: str, stamp: float, filter_) -> None:
@@ -1769,13 +1815,46 @@ class TireEstimator:
         verdict = self._radius.update(stamp, slip - predicted + h * radius, h, variance)
         self.radius_updates[verdict.value] += 1
 
+    def _tilt_moments(self, profile: TreadProfile, result: ProfileResult):
+        """Return the sliding zone's moments of I15 for ``profile`` (gain taken out)."""
+        c = self._config
+        lon = np.asarray(profile.longitudinal, dtype=float)
+        lat = np.asarray(profile.lateral, dtype=float)
+        if lat.size == 0:
+            lat = np.zeros_like(lon)
+        xi = profile.x_start + profile.x_increment * np.arange(lon.size)
+        gx, gy = lon / c.tread_thickness, lat / c.tread_thickness
+        secant = 2.0 * self._material.energy_derivative(3.0 + gx * gx + gy * gy)
+        tangent = self._material.shear_tangent(np.hypot(gx, gy))
+        return tilt_moments(xi, result.contact_length, c.pressure_exponent,
+                            np.stack((secant * gx, secant * gy)), tangent, result.breakaway)
+
+    def _update_tilt(self, stamp: float, prepared: 'PreparedPass') -> None:
+        """Feed one pass's sliding zone to the pressure's lean (I15)."""
+        speed, tilt, _, moments, noise = prepared.tilt
+        if moments is None or not self._tilt.enabled:
+            return
+        result = prepared.result.profile
+        if not noise > 0.0:
+            # Unknown sample noise: the residual scale of the fit at the current tilt.
+            dof = moments.samples * 2 - 2
+            noise = moments.chi2(tilt) / dof if dof > 0 else math.nan
+        estimate = pass_tilt(moments, noise, result.noise_correlation)
+        if estimate is None:
+            self.tilt_updates['rejected'] += 1
+            return
+        verdict = self._tilt.update(stamp, speed, estimate[0], estimate[1])
+        self.tilt_updates[verdict.value] += 1
+
     def _update_friction(self, stamp: float, result: ProfileResult,
-                         pressure_variance: float) -> str:
+                         pressure_variance: float, shape_share: float = 1.0) -> str:
         """
         Feed one valid pass to the friction filter; return what the filter did.
 
         ``pressure_variance`` [-] is the relative variance of the pass's pressure scale p0,
-        from the load and contact length it was inverted with (mu = stress / pressure).
+        from the load and contact length it was inverted with (mu = stress / pressure);
+        ``shape_share`` [-] what is left of the pressure shape's prior uncertainty where its
+        lean is learned (I15): the pass's leverage on the shared bias is scaled by it.
         """
         c = self._config
         if c.mu_source == 'parameter':
@@ -1808,4 +1887,4 @@ class TireEstimator:
         # A pressure-shape error of a fraction of p0 biases mu by that times the leverage:
         # the bias state of the filter, shared by the passes, not noise of each.
         leverage = result.pressure_leverage if math.isfinite(result.pressure_leverage) else 1.0
-        return self._friction.update(stamp, z, variance, leverage, basis).value
+        return self._friction.update(stamp, z, variance, leverage * shape_share, basis).value

@@ -277,7 +277,7 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
                     width: float, normal_load: float, default_length: float,
                     pressure_exponent: float = PARABOLA,
                     noise_correlation: Optional[float] = None,
-                    longest: float = math.inf) -> ProfileResult:
+                    longest: float = math.inf, pressure_tilt: float = 0.0) -> ProfileResult:
     """
     Return the forces and friction estimate of one profile.
 
@@ -286,7 +286,9 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     ``pressure_exponent`` n [-] of the pressure p = p0 (1 - |2u - 1|^n) (I1);
     ``noise_correlation`` the lag-1 correlation rho [-] of the sample noise along the profile
     (AR(1)), or None to estimate it from this profile's residuals (I7); ``longest`` [m] the
-    tire's diameter, which a reported contact length must stay below.
+    tire's diameter, which a reported contact length must stay below; ``pressure_tilt`` k [-]
+    (|k| < 1) leans the pressure forward by the factor ``1 + k (1 - 2u)`` (I15; p0 is
+    unchanged, the factor integrates to 1).
     """
     reason = validate_profile(profile, default_length, longest)
     length = profile.contact_length if profile.contact_length > 0.0 else default_length
@@ -319,6 +321,9 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     else:
         n = pressure_exponent
         pressure = normal_load * (n + 1.0) / (n * width * length) * pressure_shape(u, n)
+    if pressure_tilt != 0.0:
+        # The lean of I15 on the samples inside the patch (those outside are 0 already).
+        pressure = pressure * (1.0 + pressure_tilt * (1.0 - 2.0 * np.clip(u, 0.0, 1.0)))
     g = np.hypot(gx, gy)
     # A lateral axis that is absent (or exactly zero: no sensor) carries no noise.
     axes = 2 if np.any(lat != 0.0) else 1

@@ -114,11 +114,14 @@ class ContactPatch:
         return patch
 
 
-def pressure_shape(u, n=PARABOLA) -> np.ndarray:
+def pressure_shape(u, n=PARABOLA, tilt=0.0) -> np.ndarray:
     """
-    Return p / p0 = 1 - |2u - 1|^n [-] at ``u = xi / l`` (0 outside [0, 1]) (I1).
+    Return p / p0 = (1 - |2u - 1|^n)(1 + k (1 - 2u)) [-] at ``u = xi / l`` (0 outside [0, 1]).
 
-    For n = 2 this is 4 u (1 - u), the parabola of A2.
+    ``tilt`` k [-], ``|k| < 1``: the forward lean of I15 (u = 0 is the leading edge, so k > 0
+    moves the centroid forward, by ``k (n + 1) / (6 (n + 3))`` of l); k = 0 is the symmetric
+    family of I1, and for n = 2 that is 4 u (1 - u), the parabola of A2. The tilt factor is
+    odd about u = 1/2, so the integral, and with it p0, does not depend on k.
     """
     u = np.asarray(u, dtype=float)
     inside = (u >= 0.0) & (u <= 1.0)
@@ -126,7 +129,19 @@ def pressure_shape(u, n=PARABOLA) -> np.ndarray:
     # -expm1(n log v) keeps the digits of 1 - v^n near the edges, where v -> 1.
     with np.errstate(divide='ignore'):
         shape = -np.expm1(n * np.log(v))
+    if tilt != 0.0:
+        shape = shape * (1.0 + tilt * (1.0 - 2.0 * np.clip(u, 0.0, 1.0)))
     return np.where(inside, shape, 0.0)
+
+
+def pressure_centroid_lead(n=PARABOLA, tilt=0.0) -> float:
+    """
+    Return the lead of the centroid of :func:`pressure_shape` over the patch centre [l] (I15).
+
+    ``k (n + 1) / (6 (n + 3))``: twice k times the variance of u under the symmetric shape,
+    ``(n + 1) / (12 (n + 3))``.
+    """
+    return float(tilt) * (n + 1.0) / (6.0 * (n + 3.0))
 
 
 def sliding_share(u, n=PARABOLA) -> np.ndarray:
