@@ -81,6 +81,16 @@
     camber: 0.0
     # contact pressure p(u) proportional to 1 - |2u - 1|^n, u = xi / l, normalised to Fz; 2 = the parabola [-]; range [1, 50]
     pressure_exponent: 2.0
+    # forward lean k0 of the pressure at rest: p(u) times 1 + k (1 - 2u), k = pressure_tilt + pressure_tilt_speed |V|, u = 0 the leading edge (the centroid leads by k (n + 1) / (6 (n + 3)) l); used by the tread inversion, the brush model stays symmetric; 0 = the symmetric family [-]; range [-0.9, 0.9]
+    pressure_tilt: 0.0
+    # rise k1 of the pressure's lean with the rolling speed |V| [s/m]; range [-0.05, 0.05]
+    pressure_tilt_speed: 0.0
+    # prior standard deviation of k0: a state learned from the shape of the passes' sliding-zone stress (mu profiled out), published in the learned calibration; 0 (default) = not learned [-]; range [0, 0.9]
+    pressure_tilt_std: 0.0
+    # prior standard deviation of k1 when k0 is learned [s/m]; range [0, 0.05]
+    pressure_tilt_speed_std: 0.005
+    # random-walk rate of the learned k0 [1/sqrt(s)]; range [0, 1]
+    pressure_tilt_walk: 0.005
     # relaxation length sigma of first-order transient slip, d(s_t)/dt = (V / sigma)(s - s_t); 0 = steady state [m]; range [0, 10]
     relaxation_length: 0.0
     # sliding-zone friction of the brush model: constant (mu) or heinrich_kluppel (mu_adhesion + mu_H at the sliding speed); one of: constant, heinrich_kluppel
