@@ -28,7 +28,7 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 from rubberfric_ros.core.estimation.calibration import calibrated_parameters, TireCalibration
-from rubberfric_ros.core.estimation.pressure import pass_tilt, TiltFilter, tilt_moments
+from rubberfric_ros.core.estimation.pressure import pass_tilt, tilt_moments, TiltFilter
 from rubberfric_ros.core.estimation.tread import analyse_profile, TreadProfile, TreadStatus
 from rubberfric_ros.core.tire import gim
 from rubberfric_ros.core.tire.hyperelastic import LopezPamies
@@ -36,7 +36,7 @@ from scipy.integrate import quad
 
 
 def written_out(u, n, k):
-    """The tilted pressure over p0, written out independently of the package."""
+    """Return the tilted pressure over p0, written out independently of the package."""
     if not 0.0 <= u <= 1.0:
         return 0.0
     return (1.0 - abs(2.0 * u - 1.0) ** n) * (1.0 + k * (1.0 - 2.0 * u))
@@ -82,7 +82,7 @@ L0, W, FZ, LENGTH, N = 0.008, 0.16, 3000.0, 0.12, 40
 
 
 def sliding_profile(mu, k, start, slip, n=2.0, rng=None, noise=0.0):
-    """A pass: adhesion line up to ``start`` [l], then tau = mu p of the tilted pressure."""
+    """Return a pass: adhesion line up to ``start`` [l], then tau = mu p of the tilted p."""
     xi = (np.arange(N) + 0.5) * LENGTH / N
     u = xi / LENGTH
     p0 = FZ * (n + 1.0) / (n * W * LENGTH)
@@ -149,4 +149,5 @@ def test_saved_calibration_keeps_the_tilt():
     own = calibrated_parameters({'fl': cal})['fl']
     assert own['pressure_tilt'] == 0.2 and own['pressure_tilt_std'] == 0.05
     assert own['pressure_tilt_speed'] == 0.004 and own['pressure_tilt_speed_std'] == 0.001
-    assert 'pressure_tilt' not in calibrated_parameters({'fl': TireCalibration('fl', 1.0, 1)})['fl']
+    untaught = calibrated_parameters({'fl': TireCalibration('fl', 1.0, 1)})['fl']
+    assert 'pressure_tilt' not in untaught

@@ -72,7 +72,7 @@ from rubberfric_ros.core.estimation.kinematics import (slip_state, slip_state_fl
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
                                                      law_variance, LawSchedule, LoadMeasurement)
 from rubberfric_ros.core.estimation.params import check_value, PARAMETERS, PARAMETERS_BY_NAME
-from rubberfric_ros.core.estimation.pressure import pass_tilt, TiltFilter, tilt_moments
+from rubberfric_ros.core.estimation.pressure import pass_tilt, tilt_moments, TiltFilter
 from rubberfric_ros.core.estimation.relaxation import RelaxationFilter, relaxed_slip
 from rubberfric_ros.core.estimation.tread import (adhesion_centre, adhesion_slopes,
                                                   analyse_profile,
