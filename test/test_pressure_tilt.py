@@ -21,6 +21,7 @@ inversion of a profile whose sliding zone follows a tilted pressure written out 
 tilt filter recovering a known k0 and k1 from sliding-zone stress profiles generated here.
 """
 
+from dataclasses import replace
 import math
 
 from hypothesis import given, settings
@@ -151,3 +152,31 @@ def test_saved_calibration_keeps_the_tilt():
     assert own['pressure_tilt_speed'] == 0.004 and own['pressure_tilt_speed_std'] == 0.001
     untaught = calibrated_parameters({'fl': TireCalibration('fl', 1.0, 1)})['fl']
     assert 'pressure_tilt' not in untaught
+
+
+def test_estimator_learns_the_lean_from_its_passes_and_publishes_it():
+    from rubberfric_ros.core.estimation.estimator import EstimatorConfig, TireEstimator
+    rng = np.random.default_rng(3)
+    k_true, noise = 0.3, 2e-6
+    config = EstimatorConfig(load_source='parameter', normal_load=FZ, contact_length=LENGTH,
+                             contact_width=W, tread_thickness=L0, lopez_pamies_mu1=G,
+                             lopez_pamies_mu2=0.0, lopez_pamies_alpha1=1.0,
+                             lopez_pamies_alpha2=1.0, pressure_tilt_std=0.4,
+                             mu_fall_shape='none')
+    estimator = TireEstimator(config)
+    symmetric = TireEstimator(replace(config, pressure_tilt_std=0.0))
+    assert not math.isnan(estimator.pressure_tilt()[1])
+    mu = 0.9
+    for i in range(120):
+        profile = sliding_profile(mu, k_true, rng.uniform(0.6, 0.8), 0.02, rng=rng, noise=noise)
+        estimator.tread(0.1 * i, profile)
+        symmetric.tread(0.1 * i, profile)
+    k0, k0_variance, _, _ = estimator.pressure_tilt()
+    # No cycles: the rolling speed is 0, so the lean the passes show is k0 itself.
+    assert abs(k0 - k_true) <= 3.0 * math.sqrt(k0_variance) and math.sqrt(k0_variance) < 0.05
+    assert estimator.tilt_updates['accepted'] > 100
+    # With the lean learned the level is the passes' mu; the symmetric family reads it low.
+    assert estimator.friction_at(12.0)[0] == pytest.approx(mu, abs=0.03)
+    assert symmetric.friction_at(12.0)[0] < mu - 0.1
+    untaught = TireEstimator(EstimatorConfig())
+    assert math.isnan(untaught.pressure_tilt()[1])
