@@ -205,11 +205,23 @@ def slip_derivatives(wrench, slip_ratio, slip_angle, base, ops=FLOATS) -> tuple:
         + tuple((m - b) / da for m, b in zip(moved_angle, base))
 
 
+def _zero(value) -> bool:
+    """Return whether ``value`` (a float or an array) is 0 everywhere."""
+    return not np.any(value) if isinstance(value, np.ndarray) else value == 0.0
+
+
 def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float, angle,
                              v_long, v_lat, circumferential_speed, derivatives,
-                             ops=FLOATS) -> tuple:
+                             ops=FLOATS, wheel_covariance=None,
+                             circumferential_variance=0.0) -> tuple:
     """
-    Return the wrench covariance an extrapolated input adds (floats or arrays of a block).
+    Return the wrench covariance an uncertain slip adds (floats or arrays of a block).
+
+    The slip's uncertain inputs: an extrapolated body velocity or steering angle, and
+    ``wheel_covariance`` (P_ll, P_tt, P_lt) [m^2/s^2] of the wheel-frame velocity itself (the
+    velocity offset's, None: none) and ``circumferential_variance`` [m^2/s^2] of the
+    circumferential speed (the rolling radius's, omega^2 var(R_e)), each independent of the
+    others.
 
     ``velocity`` the packed covariance of (vx, vy, yaw_rate) (vx vx [m^2/s^2], vy vy, r r
     [rad^2/s^2], vx vy, vx r, vy r; :class:`~.extrapolation.SlopeMoments`), zeros when not
@@ -235,6 +247,10 @@ def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float,
     p_ll = p_ll + v_lat * v_lat * steering
     p_tt = p_tt + v_long * v_long * steering
     p_lt = p_lt - v_lat * v_long * steering
+    if wheel_covariance is not None:
+        p_ll = p_ll + wheel_covariance[0]
+        p_tt = p_tt + wheel_covariance[1]
+        p_lt = p_lt + wheel_covariance[2]
     # The slip ratio (vc - v_long) / max(|v_long|, |vc|) in v_long (it has no v_lat), zero
     # where it is clipped at +-1; the slip angle atan2(-v_lat, |v_long|).
     # Below _STILL the slip is not defined (the estimator stops at min_speed long before).
@@ -245,13 +261,20 @@ def extrapolation_covariance(velocity, steering, wheel_x: float, wheel_y: float,
     ratio = (circumferential_speed - v_long) / safe
     k_sl = ops.where(speed_long >= vc,
                      -ops.sign(v_long) * circumferential_speed / (safe * safe), -1.0 / safe)
-    k_sl = ops.where((ops.magnitude(ratio) < 1.0) & moving, k_sl, 0.0)
+    inside = (ops.magnitude(ratio) < 1.0) & moving
+    k_sl = ops.where(inside, k_sl, 0.0)
     square = v_long * v_long + v_lat * v_lat
     square = ops.where(square > _STILL * _STILL, square, 1.0)
     k_al = ops.sign(v_long) * v_lat / square
     k_at = -speed_long / square
     # S = K P K^T of (slip ratio, slip angle).
     s_ss = k_sl * k_sl * p_ll
+    if not _zero(circumferential_variance):
+        # d ratio / d V_c: 1 / |v_long| where |v_long| >= |V_c|, else v_long sgn(V_c) / V_c^2.
+        k_sc = ops.where(speed_long >= vc, 1.0 / safe,
+                         v_long * ops.sign(circumferential_speed) / (safe * safe))
+        k_sc = ops.where(inside, k_sc, 0.0)
+        s_ss = s_ss + k_sc * k_sc * circumferential_variance
     s_aa = k_al * k_al * p_ll + 2.0 * k_al * k_at * p_lt + k_at * k_at * p_tt
     s_sa = k_sl * (k_al * p_ll + k_at * p_lt)
     # G S G^T of (Fx, Fy, Mz).

@@ -73,6 +73,7 @@ from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_s
                                                      law_variance, LawSchedule, LoadMeasurement)
 from rubberfric_ros.core.estimation.params import check_value, PARAMETERS, PARAMETERS_BY_NAME
 from rubberfric_ros.core.estimation.relaxation import RelaxationFilter, relaxed_slip
+from rubberfric_ros.core.estimation.rolling_radius import RadiusFilter
 from rubberfric_ros.core.estimation.tread import (adhesion_centre, adhesion_slopes,
                                                   analyse_profile,
                                                   CorrelationMoments, ProfileResult,
@@ -115,7 +116,8 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
                 'load_law_tire_std')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
 _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
-                'effective_radius_std', 'effective_radius_walk')
+                'effective_radius_std', 'effective_radius_walk', 'effective_radius_deflection',
+                'effective_radius_deflection_std', 'normal_load', 'vertical_stiffness')
 _RELAXATION_INPUTS = ('relaxation_length', 'relaxation_length_std', 'relaxation_length_walk')
 # The relaxation length's learning (I14): what the lateral slip of a cycle is not known better
 # than beyond what the states of the filter take up [rad] (the velocity sensor's noise, some
@@ -148,6 +150,9 @@ _RADIUS_MAX_SLIP = 0.05
 # and wear; more is a wrong input, such as a wheel speed of another wheel).
 _GAIN_BOUNDS = (0.5, 2.0)
 _RADIUS_RANGE = 0.1
+# Random walk of the rolling radius's share of the deflection [1/sqrt(s)]: tread wear and the
+# inflation pressure change it over hours, a payload not at all (it moves the load, not eta).
+_RADIUS_SHARE_WALK = 0.002
 # What a pass's kinematic slip angle is not known better than, beyond its velocity: the
 # carcass's relaxation lag, the sensor's velocity noise and its offset's error [rad], plus a
 # share of the slip (transients, a pressure that lets the leading edge slide) [-].
@@ -258,6 +263,10 @@ class EstimatorConfig:
     tread_gain_walk: float = _DEFAULTS['tread_gain_walk']
     effective_radius_std: float = _DEFAULTS['effective_radius_std']
     effective_radius_walk: float = _DEFAULTS['effective_radius_walk']
+    effective_radius_deflection: float = _DEFAULTS['effective_radius_deflection']
+    effective_radius_deflection_std: float = _DEFAULTS['effective_radius_deflection_std']
+    radius_source: str = _DEFAULTS['radius_source']
+    slip_variance: str = _DEFAULTS['slip_variance']
     relaxation_length_std: float = _DEFAULTS['relaxation_length_std']
     relaxation_length_walk: float = _DEFAULTS['relaxation_length_walk']
     relaxation_source: str = _DEFAULTS['relaxation_source']
@@ -792,10 +801,14 @@ class TireEstimator:
             self._gain = GainFilter(config.tread_gain, config.tread_gain_std,
                                     config.tread_gain_walk, bounds=_GAIN_BOUNDS)
             radius = config.effective_radius
-            self._radius = GainFilter(radius, config.effective_radius_std,
-                                      config.effective_radius_walk,
-                                      bounds=(radius * (1.0 - _RADIUS_RANGE),
-                                              radius * (1.0 + _RADIUS_RANGE)))
+            self._radius = RadiusFilter(radius, config.effective_radius_std,
+                                        config.effective_radius_walk,
+                                        config.effective_radius_deflection,
+                                        config.effective_radius_deflection_std,
+                                        _RADIUS_SHARE_WALK, config.normal_load,
+                                        config.vertical_stiffness,
+                                        bounds=(radius * (1.0 - _RADIUS_RANGE),
+                                                radius * (1.0 + _RADIUS_RANGE)))
             self.gain_updates: Counter = Counter()
             self.radius_updates: Counter = Counter()
         if old is None or any(getattr(config, n) != getattr(old, n)
@@ -815,6 +828,8 @@ class TireEstimator:
             # it is weighed with, on the cycles after it too (None: none yet).
             self._rates = (None, None)
         self._learned_lag = config.relaxation_source == 'learned' and self._relaxation.enabled
+        self._learned_radius = config.radius_source == 'learned' and self._radius.enabled
+        self._slip_variance = config.slip_variance == 'measured'
 
     def _apply_pending(self) -> None:
         if self._pending is not None:
@@ -943,11 +958,42 @@ class TireEstimator:
         gain, variance = self._gain.at(stamp)
         return gain, variance if self._gain.enabled else math.nan
 
-    def rolling_radius(self, stamp: float = math.inf) -> tuple[float, float]:
-        """Return the learned rolling radius R_e [m] and its variance (NaN: not learned)."""
+    def rolling_radius(self, stamp: float = math.inf,
+                       load: Optional[float] = None) -> tuple[float, float]:
+        """
+        Return the learned rolling radius R_e [m] and its variance (NaN: not learned).
+
+        At ``load`` [N] (default ``normal_load``: the radius at the reference load, what a
+        saved calibration keeps).
+        """
         self._apply_pending()
-        radius, variance = self._radius.at(stamp)
+        load = self._config.normal_load if load is None else load
+        radius, variance = self._radius.radius_at(stamp, load)
         return radius, variance if self._radius.enabled else math.nan
+
+    def rolling_radius_share(self, stamp: float = math.inf) -> tuple[float, float]:
+        """
+        Return eta [-], the share of the deflection the rolling radius loses, and its variance.
+
+        NaN variance: not learned (``effective_radius_deflection_std`` 0 or the radius not
+        learned).
+        """
+        self._apply_pending()
+        (_, share), (_, _, variance) = self._radius.at(stamp)
+        learned = self._radius.enabled and self._radius.prior_variance[1] > 0.0
+        return share, variance if learned else math.nan
+
+    def _cycle_radius(self, stamp: float, load: float) -> tuple[float, float]:
+        """
+        Return the rolling radius the cycles' model slip uses [m] and its variance [m^2].
+
+        ``effective_radius`` (variance 0: what a parameter's error is is not measured) with
+        ``radius_source = parameter``, the learned R_e at the cycle's ``load`` [N] with
+        ``learned``.
+        """
+        if not self._learned_radius:
+            return self._config.effective_radius, 0.0
+        return self._radius.radius_at(stamp, load)
 
     def relaxation_length(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the learned relaxation length [m] and its variance (NaN: not learned, I14)."""
@@ -1064,15 +1110,21 @@ class TireEstimator:
             v_long, v_lat, wheel_speed, c.effective_radius, c.min_speed)
         slip_angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, slip_angle))
         kinematic_ratio, kinematic_angle = slip_ratio, slip_angle
+        if c.load_acceleration_window > 0.0 and math.isfinite(velocity.ax) \
+                and math.isfinite(velocity.ay):
+            acceleration = (velocity.ax, velocity.ay)
+        else:
+            acceleration = _NO_ACCELERATION
+        # The load first: the learned rolling radius the model's slip uses is this load's.
+        fz, fz_variance, length, note = self.load_at(stamp, acceleration)
+        radius, radius_variance = self._cycle_radius(stamp, fz)
         corrected = raw
-        if self._offset.enabled:
-            offset = self._offset.at(stamp)
-            if offset[0] != 0.0 or offset[1] != 0.0:
-                corrected = (raw[0] + offset[0], raw[1] + offset[1])
-                slip_ratio, slip_angle, sliding, low_speed, centre_speed, _ = slip_state_floats(
-                    raw[0] + offset[0], raw[1] + offset[1], wheel_speed, c.effective_radius,
-                    c.min_speed)
-                slip_angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, slip_angle))
+        offset = self._offset.at(stamp) if self._offset.enabled else (0.0, 0.0)
+        if offset[0] != 0.0 or offset[1] != 0.0 or radius != c.effective_radius:
+            corrected = (raw[0] + offset[0], raw[1] + offset[1])
+            slip_ratio, slip_angle, sliding, low_speed, centre_speed, _ = slip_state_floats(
+                raw[0] + offset[0], raw[1] + offset[1], wheel_speed, radius, c.min_speed)
+            slip_angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, slip_angle))
         if not (math.isfinite(sliding) and math.isfinite(centre_speed)):
             # Finite inputs near the float limit (1e308 m/s) overflow: nothing finite to report.
             return self._refuse(stamp, Status.INVALID_INPUT,
@@ -1092,16 +1144,10 @@ class TireEstimator:
             if history and stamp <= history[-1][0]:
                 history.clear()
             history.append((stamp, centre_speed, raw[1], wheel_speed))
-        if c.load_acceleration_window > 0.0 and math.isfinite(velocity.ax) \
-                and math.isfinite(velocity.ay):
-            acceleration = (velocity.ax, velocity.ay)
-        else:
-            acceleration = _NO_ACCELERATION
         kept = self._accelerations
         if kept and stamp <= kept[-1][0]:
             kept.clear()
         kept.append((stamp, acceleration[0], acceleration[1]))
-        fz, fz_variance, length, note = self.load_at(stamp, acceleration)
         # The published level is the static friction; the brush model saturates at the
         # friction of this cycle's sliding speed (I12), and its variance is that one's.
         level, level_variance, mu_slide, slide_variance = self.friction_at_speed(stamp, sliding)
@@ -1142,13 +1188,15 @@ class TireEstimator:
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
         cov = wrench_covariance(d, fz_variance, slide_variance, var_model)
-        if extrapolated:
+        sources = self._slip_sources(stamp, wheel_speed * wheel_speed * radius_variance) \
+            if self._slip_variance else None
+        if extrapolated or sources is not None:
             def wrench_at(ratio, angle_):
                 return combined_slip_floats(self._material, patch, ratio, angle_, camber=c.camber,
                                             mu=mu_slide, strain_cap=False)[:3]
             added = self._extrapolation_added(
-                wrench_at, (fx, fy, mz), moved, turn, angle, corrected, wheel_speed,
-                model_ratio, model_angle, FLOATS)
+                wrench_at, (fx, fy, mz), moved, turn, angle, corrected, wheel_speed * radius,
+                model_ratio, model_angle, FLOATS, sources)
             entries = list(_COVARIANCE_VALUES(cov))
             for index, value in zip(_EXTRAPOLATED_INDICES, added):
                 entries[index] += value
@@ -1164,7 +1212,7 @@ class TireEstimator:
         kept = self._cycle_inputs
         if kept and stamp <= kept[-1][0]:
             kept.clear()
-        kept.append((stamp, raw, wheel_speed, patch, mu_slide, fx, fy, mu_h, sliding))
+        kept.append((stamp, raw, wheel_speed, patch, mu_slide, fx, fy, mu_h, sliding, radius))
         wrench = _built(Wrench, _WRENCH_FIELD_NAMES, (fx, fy, fz, mz))
         return _built(CycleResult, _CYCLE_FIELD_NAMES,
                       (stamp, Status.OK, wrench, fields_, note, clamped, fallback, cov))
@@ -1194,23 +1242,49 @@ class TireEstimator:
         return moved, turn
 
     def _extrapolation_added(self, wrench, base, velocity, steering, angle, corrected,
-                             wheel_speed, model_ratio, model_angle, ops) -> tuple:
+                             circumferential_speed, model_ratio, model_angle, ops,
+                             sources=None) -> tuple:
         """
-        Return what an extrapolated input adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
+        Return what an uncertain slip adds to the wrench covariance, in _EXTRAPOLATED_ENTRIES.
 
         ``wrench(ratio, angle)`` the model's (Fx, Fy, Mz) at this cycle's load and friction,
         ``base`` its value at the cycle's slip; ``velocity`` the body velocity's packed
-        covariance (None: zeros), ``steering`` the angle's variance [rad^2]; ``corrected`` the
-        wheel-frame velocity the model's slip is taken at [m/s]: floats for one cycle (``ops``
-        FLOATS), arrays for a block (ARRAYS, :meth:`cycle_block`), the one place both paths
-        compute it (:func:`~.covariance.extrapolation_covariance`).
+        covariance of an extrapolation (None: zeros), ``steering`` the angle's variance
+        [rad^2]; ``corrected`` the wheel-frame velocity the model's slip is taken at [m/s] and
+        ``circumferential_speed`` omega R_e of the radius it is taken with [m/s]; ``sources``
+        (wheel-frame velocity covariance or None, circumferential speed variance) of
+        :meth:`_slip_sources` (None: none): floats for one cycle (``ops`` FLOATS), arrays for
+        a block (ARRAYS, :meth:`cycle_block`), the one place both paths compute it
+        (:func:`~.covariance.extrapolation_covariance`).
         """
         c = self._config
         derivatives = slip_derivatives(wrench, model_ratio, model_angle, base, ops)
         velocity = _NO_VELOCITY_COVARIANCE if velocity is None else velocity
+        wheel, speed_variance = (None, 0.0) if sources is None else sources
         return extrapolation_covariance(
             velocity, steering, c.wheel_x, c.wheel_y, angle, corrected[0], corrected[1],
-            wheel_speed * c.effective_radius, derivatives, ops)
+            circumferential_speed, derivatives, ops, wheel, speed_variance)
+
+    def _slip_sources(self, stamp, speed_variance) -> Optional[tuple]:
+        """
+        Return the measured uncertainty of the model's slip (``slip_variance = measured``).
+
+        (the velocity offset's covariance (P_ll, P_tt, P_lt) [m^2/s^2] at ``stamp`` [s], None
+        without an offset filter; ``speed_variance`` [m^2/s^2], the circumferential speed's
+        from the rolling radius): both are slow biases, which the relaxed slip holds in full.
+        None when neither is uncertain. ``stamp`` a float, or a list for a block (then the
+        covariance entries are arrays).
+        """
+        wheel = None
+        if self._offset.enabled:
+            if isinstance(stamp, float):
+                wheel = self._offset.covariance_at(stamp)
+            else:
+                wheel = tuple(np.array(column) for column in
+                              zip(*(self._offset.covariance_at(t) for t in stamp)))
+        if wheel is None and not np.any(speed_variance):
+            return None
+        return wheel, speed_variance
 
     def saturation_friction(self, level, mu_hysteresis, sliding_friction):
         """
@@ -1292,12 +1366,24 @@ class TireEstimator:
         slip_ratio, slip_angle = kinematic_ratio, kinematic_angle
         sliding, low_speed, centre_speed = (state.sliding_velocity, state.low_speed,
                                             state.wheel_centre_speed)
-        if self._offset.enabled:
-            bx, by = np.array([self._offset.at(t) for t in stamps]).reshape(count, 2).T
-            shifted = (bx != 0.0) | (by != 0.0)
+        if c.load_acceleration_window > 0.0:
+            usable = np.isfinite(ax) & np.isfinite(ay)
+            accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
+                                     np.where(usable, ay, 0.0).tolist()))
+        else:
+            accelerations = [_NO_ACCELERATION] * count
+        # The loads first: the learned rolling radius of each cycle is its load's.
+        loads = [self.load_at(t, a) for t, a in zip(stamps, accelerations)]
+        radii = [self._cycle_radius(t, load[0]) for t, load in zip(stamps, loads)]
+        radius, radius_variance = (np.array(col, dtype=float) for col in zip(*radii))
+        if self._offset.enabled or self._learned_radius:
+            if self._offset.enabled:
+                bx, by = np.array([self._offset.at(t) for t in stamps]).reshape(count, 2).T
+            else:
+                bx, by = np.zeros(count), np.zeros(count)
+            shifted = (bx != 0.0) | (by != 0.0) | (radius != c.effective_radius)
             if np.any(shifted):
-                moved = slip_state(v_long + bx, v_lat + by, wheel, c.effective_radius,
-                                   c.min_speed)
+                moved = slip_state(v_long + bx, v_lat + by, wheel, radius, c.min_speed)
                 slip_ratio = np.where(shifted, moved.slip_ratio, slip_ratio)
                 slip_angle = np.where(shifted, np.maximum(np.minimum(
                     moved.slip_angle, _MAX_SLIP_ANGLE), -_MAX_SLIP_ANGLE), slip_angle)
@@ -1340,13 +1426,6 @@ class TireEstimator:
             self._rates = v_rate, s_rate
             model_ratio, model_angle = np.array(relaxed).T
         extrapolated = [i for i, (m, t) in enumerate(zip(moved, turns)) if m is not None or t]
-        if c.load_acceleration_window > 0.0:
-            usable = np.isfinite(ax) & np.isfinite(ay)
-            accelerations = list(zip(np.where(usable, ax, 0.0).tolist(),
-                                     np.where(usable, ay, 0.0).tolist()))
-        else:
-            accelerations = [_NO_ACCELERATION] * count
-        loads = [self.load_at(t, a) for t, a in zip(stamps, accelerations)]
         # Each cycle's level and its friction at its own sliding speed, as cycle() asks (floats).
         levels = [self.friction_at_speed(t, v) for t, v in zip(stamps, sliding.tolist())]
         fz, fz_variance, length = (np.array(col, dtype=float) for col in list(zip(*loads))[:3])
@@ -1371,11 +1450,14 @@ class TireEstimator:
                                   c.pressure_exponent)
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
                                       (c.force_model_error * fz) ** 2)
-        if extrapolated:
-            cov = self._block_extrapolation(cov, extrapolated, moved, turns, fz, length,
-                                            mu_slide, angle, v_long, v_lat, wheel, model_ratio,
-                                            model_angle, bx if self._offset.enabled else None,
-                                            by if self._offset.enabled else None, (fx, fy, mz))
+        sources = self._slip_sources(stamps, wheel * wheel * radius_variance) \
+            if self._slip_variance else None
+        if extrapolated or sources is not None:
+            shift = self._offset.enabled or self._learned_radius
+            cov = self._block_extrapolation(
+                cov, extrapolated if sources is None else list(range(count)), moved, turns, fz,
+                length, mu_slide, angle, v_long, v_lat, wheel, model_ratio, model_angle,
+                bx if shift else None, by if shift else None, (fx, fy, mz), radius, sources)
         if not (np.all(np.isfinite(fx)) and np.all(np.isfinite(fy))):
             return None
         utilized = np.hypot(fx, fy) / fz
@@ -1408,11 +1490,11 @@ class TireEstimator:
         kept_accelerations.extend((t, a[0], a[1])
                                   for t, a in zip(stamps[tail], accelerations[tail]))
         kept.extend((t, raw, w, self._cycle_patch(r.wrench.fz, patch_length), mu, r.wrench.fx,
-                     r.wrench.fy, mu_hysteresis, speed)
-                    for t, raw, w, r, patch_length, mu, mu_hysteresis, speed in zip(
+                     r.wrench.fy, mu_hysteresis, speed, rolling)
+                    for t, raw, w, r, patch_length, mu, mu_hysteresis, speed, rolling in zip(
                         stamps[tail], list(raws)[tail], wheel.tolist()[tail], out[tail],
                         length.tolist()[tail], mu_slide.tolist()[tail], mu_h.tolist()[tail],
-                        sliding.tolist()[tail]))
+                        sliding.tolist()[tail], radius.tolist()[tail]))
         self._last = out[-1].friction
         if sigma > 0.0:
             self._transient = transient
@@ -1426,12 +1508,14 @@ class TireEstimator:
 
     def _block_extrapolation(self, cov, rows, moved, turns, fz, length, mu_slide, angle,
                              v_long, v_lat, wheel, model_ratio, model_angle, bx, by,
-                             wrench) -> tuple:
+                             wrench, radius, sources=None) -> tuple:
         """
-        Return the block's covariance entries with the extrapolated cycles' ``rows`` added.
+        Return the block's covariance entries with the uncertain slip of ``rows`` added.
 
         ``moved`` and ``turns`` the velocity covariance (None: none) and the steering variance
-        of each cycle, as the relaxed slip holds them.
+        of each cycle, as the relaxed slip holds them; ``radius`` the rolling radius of each
+        cycle [m]; ``sources`` the block's :meth:`_slip_sources` (None: none; then ``rows``
+        are all the block's).
         """
         c = self._config
         at = np.array(rows)
@@ -1445,9 +1529,13 @@ class TireEstimator:
             return combined_slip_block(self._material, fz_, length_, c.contact_width,
                                        c.tread_thickness, ratio, angle_, mu_,
                                        c.pressure_exponent, c.camber, c.effective_radius)[:3]
+        if sources is not None:
+            sources = (None if sources[0] is None else tuple(p[at] for p in sources[0]),
+                       sources[1][at])
         added = self._extrapolation_added(
             wrench_at, tuple(w[at] for w in wrench), tuple(velocity), turn, angle[at],
-            corrected, wheel[at], model_ratio[at], model_angle[at], ARRAYS)
+            corrected, wheel[at] * radius[at], model_ratio[at], model_angle[at], ARRAYS,
+            sources)
         cov = list(cov)
         for index, value in zip(_EXTRAPOLATED_INDICES, added):
             entry = np.array(cov[index], dtype=float)
@@ -1609,10 +1697,11 @@ class TireEstimator:
                      getattr(filter_, 'last_gated', False))
 
     def _model_force(self, raw: tuple, wheel_speed: float, patch: ContactPatch, mu: float,
-                     offset: tuple) -> tuple[float, float]:
+                     offset: tuple, radius: float) -> tuple[float, float]:
         c = self._config
+        # The radius the cycle's slip was taken with: the offset explains what it leaves.
         slip = slip_state_floats(raw[0] + offset[0], raw[1] + offset[1], wheel_speed,
-                                 c.effective_radius, c.min_speed)
+                                 radius, c.min_speed)
         angle = max(-_MAX_SLIP_ANGLE, min(_MAX_SLIP_ANGLE, slip[1]))
         fx, fy = combined_slip_floats(self._material, patch, slip[0], angle, camber=c.camber,
                                       mu=mu, strain_cap=False)[:2]
@@ -1641,6 +1730,7 @@ class TireEstimator:
         if not self._offset.enabled or inputs is None or result.fx is None:
             return
         cycle_stamp, raw, wheel_speed, patch, mu, fx, fy = inputs[:7]
+        radius = inputs[9]
         if not 0.0 <= stamp - cycle_stamp <= _OFFSET_MAX_AGE:
             return
         b = self._offset.at(cycle_stamp)
@@ -1649,8 +1739,8 @@ class TireEstimator:
         for axis in (0, 1):
             up = (b[0] + h, b[1]) if axis == 0 else (b[0], b[1] + h)
             down = (b[0] - h, b[1]) if axis == 0 else (b[0], b[1] - h)
-            f_up = self._model_force(raw, wheel_speed, patch, mu, up)
-            f_down = self._model_force(raw, wheel_speed, patch, mu, down)
+            f_up = self._model_force(raw, wheel_speed, patch, mu, up, radius)
+            f_down = self._model_force(raw, wheel_speed, patch, mu, down, radius)
             columns.append(((f_up[0] - f_down[0]) / (2.0 * h), (f_up[1] - f_down[1]) / (2.0 * h)))
         jacobian = ((columns[0][0], columns[1][0]), (columns[0][1], columns[1][1]))
         noise = (self._config.force_model_error * patch.normal_load) ** 2
@@ -1673,12 +1763,13 @@ class TireEstimator:
         if inputs is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
             return
         raw, wheel_speed = inputs[1:3]
-        radius = self._radius.at(stamp)[0]
+        load = inputs[3].normal_load
+        radius = self._radius.radius_at(stamp, load)[0]
         vc = wheel_speed * radius
         if not abs(vc) > self._config.min_speed:
             return
         gain, gain_variance = self._gain.at(stamp)
-        self._update_radius(stamp, prepared.slopes, raw[0], wheel_speed, radius, gain,
+        self._update_radius(stamp, prepared.slopes, raw[0], wheel_speed, radius, load, gain,
                             gain_variance)
         # The measured velocity, without the offset of I10: that offset is fitted to the
         # passes' forces, which carry the gain and the level's bias (a sustained turn's passes
@@ -1706,7 +1797,7 @@ class TireEstimator:
         inputs = self._cycle_at(stamp)
         if inputs is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
             return
-        radius = self._radius.at(stamp)[0]
+        radius = self._radius.radius_at(stamp, inputs[3].normal_load)[0]
         vc = abs(inputs[2] * radius)
         length = prepared.result.profile.contact_length
         centre = prepared.adhesion_centre
@@ -1746,7 +1837,7 @@ class TireEstimator:
         self.relaxation_updates[verdict.value] += 1
 
     def _update_radius(self, stamp: float, slopes: tuple, v_long: float, wheel_speed: float,
-                       radius: float, gain: float, gain_variance: float) -> None:
+                       radius: float, load: float, gain: float, gain_variance: float) -> None:
         """
         Update the rolling radius from the longitudinal adhesion slope (effective_radius_std).
 
@@ -1766,7 +1857,7 @@ class TireEstimator:
         gain_share = slip * slip * gain_variance / (gain * gain) if gain_variance > 0.0 else 0.0
         variance = slopes[2] / (gain * gain) + gain_share + _GAIN_SLIP_NOISE ** 2 \
             + (_GAIN_SLIP_SHARE * slip) ** 2
-        verdict = self._radius.update(stamp, slip - predicted + h * radius, h, variance)
+        verdict = self._radius.update(stamp, slip - predicted + h * radius, h, load, variance)
         self.radius_updates[verdict.value] += 1
 
     def _update_friction(self, stamp: float, result: ProfileResult,

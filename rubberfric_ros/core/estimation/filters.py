@@ -500,6 +500,23 @@ class OffsetFilter:
         self.covariance = ((self.prior_variance, 0.0), (0.0, self.prior_variance))
         self.stamp = -math.inf
         self._history: deque = deque([(-math.inf, self.value)], maxlen=_HISTORY)
+        self._covariances: deque = deque([(-math.inf, self.covariance)], maxlen=_HISTORY)
+
+    def covariance_at(self, stamp: float) -> tuple:
+        """
+        Return b's covariance (P_ll, P_tt, P_lt) [m^2/s^2] at ``stamp`` [s].
+
+        That of the latest accepted update at or before it, grown by the random walk since
+        (a rejected update only grows it alike), never beyond the prior.
+        """
+        for kept, ((p00, p01), (_, p11)) in reversed(self._covariances):
+            if kept <= stamp:
+                grow = self.walk_variance * (stamp - kept) if math.isfinite(kept) \
+                    and math.isfinite(stamp) else 0.0
+                return (min(p00 + grow, self.prior_variance),
+                        min(p11 + grow, self.prior_variance), p01)
+        ((p00, p01), (_, p11)) = self._covariances[0][1]
+        return p00, p11, p01
 
     def at(self, stamp: float) -> tuple:
         """Return b of the latest update at or before ``stamp`` [s] (the prior's before any)."""
@@ -561,6 +578,7 @@ class OffsetFilter:
         n11 = p11 - (kj10 * p01 + kj11 * p11)
         off = 0.5 * (n01 + n10)
         self.covariance = ((n00, off), (off, n11))
+        self._covariances.append((self.stamp, self.covariance))
         return True
 
 

@@ -226,6 +226,22 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'tread_gain'),
     _f('effective_radius_walk', 1.0e-4, 0.0, 0.01, 'random-walk rate of the learned R_e '
        '[m/sqrt(s)]', 'tread_gain'),
+    _f('effective_radius_deflection', 0.0, -1.0, 1.0, 'prior of eta, the share of the '
+       'vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius '
+       'falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, learned '
+       'with R_e [-]', 'tread_gain'),
+    _f('effective_radius_deflection_std', 0.0, 0.0, 1.0, 'prior standard deviation of eta '
+       '(0.3 for a tire whose rolling radius falls by 0-2/3 of its deflection); 0 (default) = '
+       'eta stays effective_radius_deflection [-]', 'tread_gain'),
+    _s('radius_source', 'parameter', 'rolling radius the cycles\' slip uses: parameter '
+       '(effective_radius; the learned one is published and kept by a saved calibration) or '
+       'learned (the learned R_e at each cycle\'s load, when effective_radius_std is above 0); '
+       'the reported slip_ratio stays the kinematic one of effective_radius',
+       'tread_gain', ('parameter', 'learned')),
+    _s('slip_variance', 'off', 'force standard deviations with the slip\'s variance: off, or '
+       'measured (the variance of the velocity offset and, with radius_source learned, of the '
+       'learned rolling radius, through the brush model\'s slip derivatives)', 'tread_gain',
+       ('off', 'measured')),
     # Relaxation length, learned from the lag of the adhesion zone's slope behind the slip.
     _f('relaxation_length_std', 0.0, 0.0, 2.0, 'prior standard deviation of the relaxation '
        "length: a state learned from the lag of the adhesion zone's lateral slope behind the "
