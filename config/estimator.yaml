@@ -153,10 +153,18 @@
     tread_gain_std: 0.0
     # random-walk rate of G: its standard deviation grows by this times sqrt(time) [1/sqrt(s)]; range [0, 1]
     tread_gain_walk: 0.002
-    # prior standard deviation of the rolling radius R_e: a state learned from the adhesion zone's longitudinal slope (divided by the gain) against the kinematic slip ratio, published in the learned calibration; the cycles keep effective_radius until a saved calibration restarts from it; 0 = not learned [m]; range [0, 0.05]
+    # prior standard deviation of the rolling radius R_e at normal_load: a state learned from the adhesion zone's longitudinal slope (divided by the gain) against the kinematic slip ratio, published in the learned calibration and used by the cycles with radius_source learned; 0 = not learned [m]; range [0, 0.05]
     effective_radius_std: 0.002
     # random-walk rate of the learned R_e [m/sqrt(s)]; range [0, 0.01]
     effective_radius_walk: 0.0001
+    # prior of eta, the share of the vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, learned with R_e [-]; range [-1, 1]
+    effective_radius_deflection: 0.0
+    # prior standard deviation of eta, learned from the passes near free rolling at the loads of their cycles (0.3: a radius that falls by anything from 0 to about 2/3 of the deflection); 0 = eta stays effective_radius_deflection [-]; range [0, 1]
+    effective_radius_deflection_std: 0.3
+    # rolling radius the cycles' slip uses: parameter (effective_radius; the learned one is published and kept by a saved calibration) or learned (the learned R_e at each cycle's load, when effective_radius_std is above 0); the reported slip_ratio stays the kinematic one of effective_radius; one of: parameter, learned
+    radius_source: 'learned'
+    # force standard deviations with the slip's variance: off, or measured (the variance of the velocity offset and, with radius_source learned, of the learned rolling radius, through the brush model's slip derivatives); one of: off, measured
+    slip_variance: 'off'
     # --- relaxation
     # prior standard deviation of the relaxation length: a state learned from the lag of the adhesion zone's lateral slope behind the kinematic slip angle (needs relaxation_length > 0; 0.15 for a nominal value), published in the learned calibration; 0 (default) = not learned [m]; range [0, 2]
     relaxation_length_std: 0.0

@@ -23,10 +23,10 @@ exactly these outputs. The figures are those of :mod:`rubberfric_ros.analysis.ac
 tire over the OK cycles with a reference sample.
 
 Two kinds of assertion. The targets the estimator reaches on the version 0.3 bags (a real
-tire's laws, nominal calibration) are asserted as targets on every tire: 2-sigma coverage of Fz
-and of Fy, few cycles before the first tread pass, the level within 0.05 on the icy side of
+tire's laws, nominal calibration) are asserted as targets on every tire: 2-sigma coverage of Fz,
+Fx and Fy, few cycles before the first tread pass, the level within 0.05 on the icy side of
 split_mu. The figures it does not reach (Fz and force within 3 % on every tire, the friction
-level and its coverage, Fx coverage; README, "Figures on the realistic world") are asserted at
+level and its coverage; README, "Figures on the realistic world") are asserted at
 what it reaches (:data:`REACHED`, measured, with a margin for floating point only), so a
 regression fails and the table of docs/accuracy.md stays true; the reasons are there and in the
 README. A third test shows that the ground truth is not the estimator's own model.
@@ -56,7 +56,7 @@ BAGS = sorted(p.name for p in BAGS_DIR.iterdir() if (p / 'metadata.yaml').is_fil
 # with |error| <= 2 sigma).
 TARGET_COVERAGE = 0.9
 
-# What the estimator reaches where it misses a target (re-measured 2026-12-23 on the version
+# What the estimator reaches where it misses a target (re-measured 2026-12-24 on the version
 # 0.3 bags, a real tire's laws and nominal calibration, by tools/accuracy_report.py, the table of
 # docs/accuracy.md; on the 0.2 bags, with the world's own laws and constants, they were
 # braking (2.02, 4.16, 0.317), acceleration (1.37, 9.36, 0.222), cornering (1.71, 9.32, 0.056),
@@ -68,14 +68,14 @@ TARGET_COVERAGE = 0.9
 # (1 % of the figure, 0.01 of a share) only absorbs floating-point differences between machines.
 REACHED = {
     # bag: (force %, Fz % with fallback, level within 0.05)
-    'braking': (4.92, 2.81, 0.000),
-    'acceleration': (2.47, 1.38, 0.040),
-    'cornering': (6.11, 4.62, 0.000),
+    'braking': (2.96, 2.81, 0.000),
+    'acceleration': (2.33, 1.38, 0.040),
+    'cornering': (2.88, 4.62, 0.000),
     'braking_in_turn': (2.30, 1.71, 0.000),
-    'low_mu_patch': (2.43, 2.27, 0.000),
-    'mu_step': (2.66, 5.35, 0.000),
-    'split_mu': (2.37, 1.76, 0.000),
-    'slalom': (3.17, 3.99, 0.000),
+    'low_mu_patch': (2.31, 2.27, 0.000),
+    'mu_step': (2.86, 5.35, 0.000),
+    'split_mu': (2.34, 1.76, 0.000),
+    'slalom': (1.48, 3.99, 0.000),
 }
 MARGIN = 1.01
 # The share of low-friction sliding cycles with the level within 0.05, from 0.6 s after the
@@ -133,10 +133,12 @@ def test_every_cycle_and_pass_is_answered(evaluated, name):
 
 @pytest.mark.parametrize('name', BAGS)
 def test_version_03_targets_that_are_reached(evaluated, name):
-    """Coverage of the load and of Fy, few fallback cycles, the level on ice."""
+    """Coverage of the load, of Fx and of Fy, few fallback cycles, the level on ice."""
     for tire, a in evaluated(name)['accuracy'].items():
         where = f'{name} {tire}: {a}'
         assert a.coverage_load >= TARGET_COVERAGE, where
+        # Fx since the cycles' slip uses the rolling radius learned per load (I13).
+        assert a.coverage_fx >= TARGET_COVERAGE, where
         assert a.coverage_fy >= TARGET_COVERAGE, where
         # The tread passes measure the load within a wheel revolution: few fallback cycles.
         assert a.fallback_cycles <= 20, where

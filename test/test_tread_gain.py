@@ -243,9 +243,10 @@ def test_gain_one_without_prior_std_is_the_estimator_without_the_gain():
     assert est.tread_gain()[0] == 1.0 and math.isnan(est.tread_gain()[1])
     assert not est.gain_updates and not est.radius_updates
     # By default the gain is not learned (docs/accuracy.md: it uncovers the level's
-    # pressure-shape bias), the radius is (published only: the cycles do not change).
+    # pressure-shape bias), the radius is, per load, and the cycles' slip uses it (I13).
     assert EstimatorConfig().tread_gain_std == 0.0
     assert EstimatorConfig().effective_radius_std == 0.002
+    assert EstimatorConfig().radius_source == 'learned'
 
 
 def test_free_rolling_leaves_the_gain_alone():
@@ -284,7 +285,7 @@ def test_a_rolling_radius_is_recovered_near_free_rolling(truth, seed):
     radius, variance = est.rolling_radius()
     assert est.radius_updates['accepted'] > 150 and variance < 0.001 ** 2
     assert abs(radius - truth) <= 2.0 * math.sqrt(variance)
-    # The cycles keep the configured radius (a saved calibration restarts from the learned).
+    # The configured radius stays the parameter (a saved calibration restarts from the learned).
     assert est.config.effective_radius == 0.3
 
 

@@ -220,9 +220,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     _f('tread_gain_walk', 0.002, 0.0, 1.0, 'random-walk rate of G: its standard deviation grows '
        'by this times sqrt(time) [1/sqrt(s)]', 'tread_gain'),
     _f('effective_radius_std', 0.002, 0.0, 0.05, 'prior standard deviation of the rolling radius '
-       "R_e: a state learned from the adhesion zone's longitudinal slope (divided by the gain) "
-       'against the kinematic slip ratio, published in the learned calibration; the cycles '
-       'keep effective_radius until a saved calibration restarts from it; 0 = not learned [m]',
+       "R_e at normal_load: a state learned from the adhesion zone's longitudinal slope "
+       '(divided by the gain) against the kinematic slip ratio, published in the learned '
+       'calibration and used by the cycles with radius_source learned; 0 = not learned [m]',
        'tread_gain'),
     _f('effective_radius_walk', 1.0e-4, 0.0, 0.01, 'random-walk rate of the learned R_e '
        '[m/sqrt(s)]', 'tread_gain'),
@@ -230,10 +230,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius '
        'falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, learned '
        'with R_e [-]', 'tread_gain'),
-    _f('effective_radius_deflection_std', 0.0, 0.0, 1.0, 'prior standard deviation of eta '
-       '(0.3 for a tire whose rolling radius falls by 0-2/3 of its deflection); 0 (default) = '
-       'eta stays effective_radius_deflection [-]', 'tread_gain'),
-    _s('radius_source', 'parameter', 'rolling radius the cycles\' slip uses: parameter '
+    _f('effective_radius_deflection_std', 0.3, 0.0, 1.0, 'prior standard deviation of eta, '
+       'learned from the passes near free rolling at the loads of their cycles (0.3: a radius '
+       'that falls by anything from 0 to about 2/3 of the deflection); 0 = eta stays '
+       'effective_radius_deflection [-]', 'tread_gain'),
+    _s('radius_source', 'learned', 'rolling radius the cycles\' slip uses: parameter '
        '(effective_radius; the learned one is published and kept by a saved calibration) or '
        'learned (the learned R_e at each cycle\'s load, when effective_radius_std is above 0); '
        'the reported slip_ratio stays the kinematic one of effective_radius',
