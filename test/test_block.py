@@ -133,6 +133,8 @@ CONFIGS = {
     'heinrich_kluppel, family': {'sliding_friction': 'heinrich_kluppel',
                                  'pressure_exponent': 4.0, 'relaxation_length': 0.3},
     'camber': {'camber': 0.02, 'load_source': 'parameter'},
+    'learned radius, steered': {'steering_joint': 'steer', 'relaxation_length': 0.3,
+                                'effective_radius_std': 0.01},
 }
 
 
@@ -167,6 +169,15 @@ def test_cycle_block_equals_cycles(name):
     a = other.cycle(later, wheel[0], velocity, SteeringSample(later, 0.03))
     b = one.cycle(later, wheel[0], velocity, SteeringSample(later, 0.03))
     _close([a.wrench.fx, a.wrench.fy], [b.wrench.fx, b.wrench.fy], 'next cycle')
+
+
+def test_the_block_path_is_declined_with_the_slip_variance():
+    # Its forward differences in the slip would differ from the float path's beyond 1e-12.
+    config = EstimatorConfig().with_parameters({'slip_variance': 'measured'})
+    stamps, wheel, velocities, steerings = _stream(10)
+    assert TireEstimator(config).cycle_block(stamps, wheel, velocities, steerings) is None
+    assert TireEstimator(EstimatorConfig()).cycle_block(stamps, wheel, velocities,
+                                                        steerings) is not None
 
 
 def test_cycle_block_declines_blocks_off_the_common_path():

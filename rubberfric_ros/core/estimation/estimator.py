@@ -1314,15 +1314,19 @@ class TireEstimator:
         (numpy's vector functions against libm's).
 
         Returns None, changing nothing, for a block with a cycle off the common path (fewer
-        than two cycles, a refused or low-speed cycle, a model error): the caller then runs
-        :meth:`cycle` for each, which reports each cycle's own status.
+        than two cycles, a refused or low-speed cycle, a model error), and for every block with
+        ``slip_variance = measured``: the caller then runs :meth:`cycle` for each, which
+        reports each cycle's own status. (The slip's variance needs the model's slip
+        derivatives on every cycle, forward differences of 1e-6 in the slip: the block's and
+        the float path's wrench differ in the last bit, which the difference divides by the
+        step, 3e-12 of the band, more than the block's 1e-12.)
         """
         self._apply_pending()
         count = len(stamps)
         if steerings is None:
             steerings = (None,) * count
-        if count < 2 or not self._block_inputs_usable(stamps, wheel_speeds, velocities,
-                                                      steerings):
+        if count < 2 or self._slip_variance or not self._block_inputs_usable(
+                stamps, wheel_speeds, velocities, steerings):
             return None
         try:
             with np.errstate(all='ignore'):
