@@ -163,7 +163,7 @@
     effective_radius_deflection_std: 0.3
     # rolling radius the cycles' slip uses: parameter (effective_radius; the learned one is published and kept by a saved calibration) or learned (the learned R_e at each cycle's load, when effective_radius_std is above 0); the reported slip_ratio stays the kinematic one of effective_radius; one of: parameter, learned
     radius_source: 'learned'
-    # force standard deviations with the slip's variance: off, or measured (the variance of the velocity offset and, with radius_source learned, of the learned rolling radius, through the brush model's slip derivatives); one of: off, measured
+    # force standard deviations with the slip's variance: off, or measured (the variance of the velocity offset and, with radius_source learned, of the learned rolling radius, through the brush model's slip derivatives; the cycles then run one by one, not in blocks); one of: off, measured
     slip_variance: 'off'
     # --- relaxation
     # prior standard deviation of the relaxation length: a state learned from the lag of the adhesion zone's lateral slope behind the kinematic slip angle (needs relaxation_length > 0; 0.15 for a nominal value), published in the learned calibration; 0 (default) = not learned [m]; range [0, 2]

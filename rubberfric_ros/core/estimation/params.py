@@ -234,15 +234,15 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'learned from the passes near free rolling at the loads of their cycles (0.3: a radius '
        'that falls by anything from 0 to about 2/3 of the deflection); 0 = eta stays '
        'effective_radius_deflection [-]', 'tread_gain'),
-    _s('radius_source', 'learned', 'rolling radius the cycles\' slip uses: parameter '
+    _s('radius_source', 'learned', "rolling radius the cycles' slip uses: parameter "
        '(effective_radius; the learned one is published and kept by a saved calibration) or '
-       'learned (the learned R_e at each cycle\'s load, when effective_radius_std is above 0); '
+       "learned (the learned R_e at each cycle's load, when effective_radius_std is above 0); "
        'the reported slip_ratio stays the kinematic one of effective_radius',
        'tread_gain', ('parameter', 'learned')),
-    _s('slip_variance', 'off', 'force standard deviations with the slip\'s variance: off, or '
+    _s('slip_variance', 'off', "force standard deviations with the slip's variance: off, or "
        'measured (the variance of the velocity offset and, with radius_source learned, of the '
-       'learned rolling radius, through the brush model\'s slip derivatives)', 'tread_gain',
-       ('off', 'measured')),
+       "learned rolling radius, through the brush model's slip derivatives; the cycles then run "
+       'one by one, not in blocks)', 'tread_gain', ('off', 'measured')),
     # Relaxation length, learned from the lag of the adhesion zone's slope behind the slip.
     _f('relaxation_length_std', 0.0, 0.0, 2.0, 'prior standard deviation of the relaxation '
        "length: a state learned from the lag of the adhesion zone's lateral slope behind the "
