@@ -42,7 +42,9 @@ derivatives with respect to the slip (:func:`slip_derivatives`, forward differen
 brush model). The transient slip's share of it is the caller's (the estimator scales the
 velocity's covariance by it); the friction's dependence on the sliding speed is left out
 (second order next to the slip's). One implementation for one cycle (floats) and for a block
-(arrays).
+(arrays). The same map carries the slip's other measured uncertainties (``slip_variance =
+measured``): the velocity offset's covariance in the wheel frame and the rolling radius's
+variance as that of the circumferential speed (docs/models.md, I13).
 """
 
 from __future__ import annotations

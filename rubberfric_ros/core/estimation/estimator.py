@@ -22,7 +22,9 @@ One :meth:`TireEstimator.cycle` per wheel-speed sample (docs/node.md, the cycle)
    -> else STALE_INPUT; non-finite or flagged input -> INVALID_INPUT;
 2. kinematics (A1): wheel-frame velocity, slip ratio, slip angle, sliding speed; below
    ``min_speed`` -> LOW_SPEED (no wrench); with a ``relaxation_length`` the brush model sees
-   the relaxed slip of first-order transient slip (I3);
+   the relaxed slip of first-order transient slip (I3); the model's slip is taken on the
+   rolling radius learned at the cycle's load (``radius_source = learned``, I13; the load of
+   step 3 is computed first), the reported ``slip_ratio`` on ``effective_radius``;
 3. the normal load and contact length: ``normal_load`` and ``contact_length``
    (``load_source = parameter``) or the load filter of the tread passes' contact lengths at
    this stamp (I2, I4), with ``normal_load`` as the fallback while no pass is valid (the
@@ -1847,8 +1849,10 @@ class TireEstimator:
 
         The slope divided by the gain is the theoretical slip ``1 - v_x / (omega R_e)``
         (Pacejka sec. 3.2): near free rolling it pins R_e, whose error of dR moves the slip by
-        ``v_x dR / (omega R_e^2)``, about dR / R_e. Linearised at the current R_e (an extended
-        Kalman step). The measured velocity is used without the estimated offset of I10: that
+        ``v_x dR / (omega R_e^2)``, about dR / R_e. ``radius`` [m] is the current R_e at the
+        cycle's ``load`` [N], where the pass measures R_e (the radius at the reference load and
+        its fall with load, :class:`~.rolling_radius.RadiusFilter`); linearised there (an
+        extended Kalman step). The measured velocity is used without the estimated offset of I10: that
         offset is learned from the same forces and would absorb what the radius explains.
         """
         if not self._radius.enabled or gain <= 0.0:
