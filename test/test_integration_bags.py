@@ -68,13 +68,13 @@ TARGET_COVERAGE = 0.9
 # (1 % of the figure, 0.01 of a share) only absorbs floating-point differences between machines.
 REACHED = {
     # bag: (force %, Fz % with fallback, level within 0.05)
-    'braking': (2.96, 2.81, 0.000),
+    'braking': (2.91, 2.81, 0.000),
     'acceleration': (2.33, 1.38, 0.040),
     'cornering': (2.88, 4.62, 0.000),
     'braking_in_turn': (2.30, 1.71, 0.000),
-    'low_mu_patch': (2.31, 2.27, 0.000),
-    'mu_step': (2.86, 5.35, 0.000),
-    'split_mu': (2.34, 1.76, 0.000),
+    'low_mu_patch': (2.30, 2.27, 0.000),
+    'mu_step': (2.85, 5.35, 0.000),
+    'split_mu': (2.31, 1.76, 0.000),
     'slalom': (1.48, 3.99, 0.000),
 }
 MARGIN = 1.01

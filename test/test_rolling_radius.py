@@ -234,3 +234,14 @@ def test_measured_slip_variance_widens_the_force_band_by_the_radius_share():
     ds = 20.0 / (omega * 0.3 * 0.3) * 0.01
     assert a.friction.force_x_variance - b.friction.force_x_variance == \
         pytest.approx((dfx * ds) ** 2, rel=1e-3)
+
+
+def test_the_fall_with_load_stays_within_its_bounds():
+    # Passes whose radius rises with load (another error taken for the radius's): eta stops at 0.
+    f = RadiusFilter(0.309, 0.002, 0.0, 0.0, 0.3, 0.0, F_REF, K_Z, BOUNDS, share_bounds=(0.0, 1.0))
+    for k, load in enumerate((2000.0, 6000.0) * 20):
+        f.update(0.1 * k, 3.2 * (0.309 + 0.5 * (load - F_REF) / K_Z), 3.2, load, 1e-6)
+    (radius, eta), _ = f.at(math.inf)
+    assert eta == 0.0 and BOUNDS[0] <= radius <= BOUNDS[1]
+    with pytest.raises(ValueError):
+        RadiusFilter(0.309, 0.002, 0.0, -0.1, 0.3, 0.0, F_REF, K_Z, BOUNDS, share_bounds=(0.0, 1.0))

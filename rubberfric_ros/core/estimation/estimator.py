@@ -155,6 +155,11 @@ _RADIUS_RANGE = 0.1
 # Random walk of the rolling radius's share of the deflection [1/sqrt(s)]: tread wear and the
 # inflation pressure change it over hours, a payload not at all (it moves the load, not eta).
 _RADIUS_SHARE_WALK = 0.002
+# The learned share stays within these [-]: a tire's rolling radius falls with load (it does not
+# rise), and by less than the deflection itself (it lies between the unloaded and the loaded
+# radius). A learned share driven outside them is another error taken for the radius's (a tread
+# sensor's gain fault, whose slip grows with the braking that loads the tire).
+_RADIUS_SHARE_BOUNDS = (0.0, 1.0)
 # What a pass's kinematic slip angle is not known better than, beyond its velocity: the
 # carcass's relaxation lag, the sensor's velocity noise and its offset's error [rad], plus a
 # share of the slip (transients, a pressure that lets the leading edge slide) [-].
@@ -810,7 +815,8 @@ class TireEstimator:
                                         _RADIUS_SHARE_WALK, config.normal_load,
                                         config.vertical_stiffness,
                                         bounds=(radius * (1.0 - _RADIUS_RANGE),
-                                                radius * (1.0 + _RADIUS_RANGE)))
+                                                radius * (1.0 + _RADIUS_RANGE)),
+                                        share_bounds=_RADIUS_SHARE_BOUNDS)
             self.gain_updates: Counter = Counter()
             self.radius_updates: Counter = Counter()
         if old is None or any(getattr(config, n) != getattr(old, n)

@@ -226,7 +226,7 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'tread_gain'),
     _f('effective_radius_walk', 1.0e-4, 0.0, 0.01, 'random-walk rate of the learned R_e '
        '[m/sqrt(s)]', 'tread_gain'),
-    _f('effective_radius_deflection', 0.0, -1.0, 1.0, 'prior of eta, the share of the '
+    _f('effective_radius_deflection', 0.0, 0.0, 1.0, 'prior of eta, the share of the '
        'vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius '
        'falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, learned '
        'with R_e [-]', 'tread_gain'),
