@@ -244,4 +244,5 @@ def test_the_fall_with_load_stays_within_its_bounds():
     (radius, eta), _ = f.at(math.inf)
     assert eta == 0.0 and BOUNDS[0] <= radius <= BOUNDS[1]
     with pytest.raises(ValueError):
-        RadiusFilter(0.309, 0.002, 0.0, -0.1, 0.3, 0.0, F_REF, K_Z, BOUNDS, share_bounds=(0.0, 1.0))
+        RadiusFilter(0.309, 0.002, 0.0, -0.1, 0.3, 0.0, F_REF, K_Z, BOUNDS,
+                     share_bounds=(0.0, 1.0))

@@ -1858,8 +1858,9 @@ class TireEstimator:
         ``v_x dR / (omega R_e^2)``, about dR / R_e. ``radius`` [m] is the current R_e at the
         cycle's ``load`` [N], where the pass measures R_e (the radius at the reference load and
         its fall with load, :class:`~.rolling_radius.RadiusFilter`); linearised there (an
-        extended Kalman step). The measured velocity is used without the estimated offset of I10: that
-        offset is learned from the same forces and would absorb what the radius explains.
+        extended Kalman step). The measured velocity is used without the estimated offset of
+        I10: that offset is learned from the same forces and would absorb what the radius
+        explains.
         """
         if not self._radius.enabled or gain <= 0.0:
             return
