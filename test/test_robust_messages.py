@@ -733,7 +733,10 @@ class DdsRig:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from rubberfric_ros.node.estimator_node import EstimatorNode
 
-        params = dict(PARAMS, input_qos='reliable', diagnostics_period=0.1)
+        # A cycle whose velocity sample after its stamp never comes is completed once the
+        # inputs pause for flush_timeout (wall clock): with the default 0.1 s every lock-step
+        # episode waited that long, 30 s of the test. The flush path is the same at 10 ms.
+        params = dict(PARAMS, input_qos='reliable', diagnostics_period=0.1, flush_timeout=0.01)
         self.node_context = rclpy.Context()
         rclpy.init(context=self.node_context)
         self.node = EstimatorNode(
