@@ -49,7 +49,7 @@ from typing import Optional
 __all__ = ['LevelFilter', 'LevelState', 'BiasedLevelFilter', 'BiasedLevelState', 'Verdict',
            'FallingLevelFilter', 'FallingLevelState',
            'LoadFilter', 'LoadState', 'GainFilter',
-           'contact_length_load', 'load_contact_length', 'load_slope']
+           'agreeing_mean', 'contact_length_load', 'load_contact_length', 'load_slope']
 
 # Snapshots kept per filter (a cycle waits a few ms for its inputs; passes come every ~0.1 s).
 _HISTORY = 16
@@ -231,6 +231,22 @@ def _consistent_run(run: tuple, gate: float) -> tuple:
             break
         run = run[1:]
     return run
+
+
+def agreeing_mean(pending: list, gate: float, bounds: tuple) -> Optional[float]:
+    """
+    Return the weighted mean of a run of gated (x, variance) if they agree, else None.
+
+    What re-initialises a one-value learned state after a run of rejected measurements: a real
+    change (a new payload, a new tire) if their spread is within ``gate`` sigma on average and
+    the mean within ``bounds``.
+    """
+    weights = [1.0 / v if v > 0.0 else 1e300 for _, v in pending]
+    mean = sum(w * x for w, (x, _) in zip(weights, pending)) / sum(weights)
+    spread = sum((x - mean) ** 2 / max(v, 1e-300) for x, v in pending)
+    if spread > gate * gate * len(pending) or not bounds[0] <= mean <= bounds[1]:
+        return None
+    return mean
 
 
 def contact_length_load(length: float, stiffness: float, radius: float) -> float:
@@ -1168,13 +1184,9 @@ class GainFilter:
                 self._history.append((self.stamp, self.value, self.variance))
                 return Verdict.REJECTED
             # A run of rejected measurements: a real change if they agree with each other.
-            weights = [1.0 / v if v > 0.0 else 1e300 for _, v in self._pending]
-            mean = sum(w * x for w, (x, _) in zip(weights, self._pending)) / sum(weights)
-            spread = sum((x - mean) ** 2 / max(v, 1e-300) for x, v in self._pending)
-            count = len(self._pending)
+            mean = agreeing_mean(self._pending, self.gate, self.bounds)
             self._pending = []
-            if spread > self.gate * self.gate * count \
-                    or not self.bounds[0] <= mean <= self.bounds[1]:
+            if mean is None:
                 self._history.append((self.stamp, self.value, self.variance))
                 return Verdict.REJECTED
             self.value, self.variance = mean, self.prior_variance

@@ -36,7 +36,7 @@ from __future__ import annotations
 from collections import deque
 import math
 
-from rubberfric_ros.core.estimation.filters import Verdict
+from rubberfric_ros.core.estimation.filters import agreeing_mean, Verdict
 
 __all__ = ['RadiusFilter']
 
@@ -165,13 +165,9 @@ class RadiusFilter:
                 self._history.append((self.stamp, self.value, self.covariance))
                 return Verdict.REJECTED
             # A run of rejected measurements: a real change if they agree with each other.
-            weights = [1.0 / v if v > 0.0 else 1e300 for _, v in self._pending]
-            mean = sum(w * x for w, (x, _) in zip(weights, self._pending)) / sum(weights)
-            spread = sum((x - mean) ** 2 / max(v, 1e-300) for x, v in self._pending)
-            count = len(self._pending)
+            mean = agreeing_mean(self._pending, self.gate, self.bounds)
             self._pending = []
-            if spread > self.gate * self.gate * count \
-                    or not self.bounds[0] <= mean <= self.bounds[1]:
+            if mean is None:
                 self._history.append((self.stamp, self.value, self.covariance))
                 return Verdict.REJECTED
             self.value = (mean, share)
