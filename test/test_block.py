@@ -135,6 +135,9 @@ CONFIGS = {
     'camber': {'camber': 0.02, 'load_source': 'parameter'},
     'learned radius, steered': {'steering_joint': 'steer', 'relaxation_length': 0.3,
                                 'effective_radius_std': 0.01},
+    'slip variance, learned radius': {'steering_joint': 'steer', 'relaxation_length': 0.3,
+                                      'effective_radius_std': 0.01,
+                                      'slip_variance': 'measured'},
 }
 
 
@@ -171,13 +174,16 @@ def test_cycle_block_equals_cycles(name):
     _close([a.wrench.fx, a.wrench.fy], [b.wrench.fx, b.wrench.fy], 'next cycle')
 
 
-def test_the_block_path_is_declined_with_the_slip_variance():
-    # Its forward differences in the slip would differ from the float path's beyond 1e-12.
-    config = EstimatorConfig().with_parameters({'slip_variance': 'measured'})
+def test_the_block_path_is_declined_with_the_slip_variance_and_camber():
+    # With camber the slip derivatives are forward differences, which would differ from the
+    # float path's beyond 1e-12; without it they are in closed form (the configs above).
+    config = EstimatorConfig().with_parameters({'slip_variance': 'measured', 'camber': 0.02})
     stamps, wheel, velocities, steerings = _stream(10)
     assert TireEstimator(config).cycle_block(stamps, wheel, velocities, steerings) is None
-    assert TireEstimator(EstimatorConfig()).cycle_block(stamps, wheel, velocities,
-                                                        steerings) is not None
+    assert TireEstimator(config.with_parameters({'slip_variance': 'off'})).cycle_block(
+        stamps, wheel, velocities, steerings) is not None
+    assert TireEstimator(config.with_parameters({'camber': 0.0})).cycle_block(
+        stamps, wheel, velocities, steerings) is not None
 
 
 def test_cycle_block_declines_blocks_off_the_common_path():

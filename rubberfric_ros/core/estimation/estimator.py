@@ -1379,17 +1379,19 @@ class TireEstimator:
 
         Returns None, changing nothing, for a block with a cycle off the common path (fewer
         than two cycles, a refused or low-speed cycle, a model error), and for every block with
-        ``slip_variance = measured``: the caller then runs :meth:`cycle` for each, which
-        reports each cycle's own status. (The slip's variance needs the model's slip
-        derivatives on every cycle, forward differences of 1e-6 in the slip: the block's and
-        the float path's wrench differ in the last bit, which the difference divides by the
-        step, 3e-12 of the band, more than the block's 1e-12.)
+        ``slip_variance = measured`` and camber: the caller then runs :meth:`cycle` for each,
+        which reports each cycle's own status. (The slip's variance needs the model's slip
+        derivatives on every cycle; with camber they are forward differences, and the block's
+        and the float path's wrench differ in the last bit, which the difference divides by
+        the step: 3e-12 of the band, more than the block's 1e-12. Without camber they are in
+        closed form, and the block's equal the float path's within 1e-12.)
         """
         self._apply_pending()
         count = len(stamps)
         if steerings is None:
             steerings = (None,) * count
-        if count < 2 or self._slip_variance or not self._block_inputs_usable(
+        if count < 2 or (self._slip_variance and self._config.camber != 0.0) \
+                or not self._block_inputs_usable(
                 stamps, wheel_speeds, velocities, steerings):
             return None
         try:
