@@ -92,15 +92,17 @@ class WrenchCovariance:
 
 
 def wrench_covariance(sensitivity, load_variance: float, level_variance: float,
-                      model_variance: float) -> WrenchCovariance:
+                      model_variance: float, model_variance_y=None) -> WrenchCovariance:
     """
     Return the first-order covariance of the model wrench.
 
     ``sensitivity`` holds dF/dFz and dF/dmu (:class:`rubberfric_ros.core.tire.brush.Sensitivity`);
     ``load_variance`` [N^2] and ``level_variance`` [-] are the filters' variances (NaN: the input
     is a parameter, taken as exact), ``model_variance`` [N^2] the force model error added to Fx
-    and Fy.
+    and, unless ``model_variance_y`` [N^2] is given, to Fy.
     """
+    if model_variance_y is None:
+        model_variance_y = model_variance
     d = sensitivity
     known_load = load_variance == load_variance
     known_level = level_variance == level_variance
@@ -113,7 +115,7 @@ def wrench_covariance(sensitivity, load_variance: float, level_variance: float,
     moment = known_load or known_level
     return WrenchCovariance(
         fx_fx=jx * jx * vf + kx * kx * vm + model_variance,
-        fy_fy=jy * jy * vf + ky * ky * vm + model_variance,
+        fy_fy=jy * jy * vf + ky * ky * vm + model_variance_y,
         fz_fz=vf if known_load else nan,
         mz_mz=jm * jm * vf + km * km * vm if moment else nan,
         fx_fy=jx * jy * vf + kx * ky * vm,
@@ -125,7 +127,7 @@ def wrench_covariance(sensitivity, load_variance: float, level_variance: float,
 
 
 def wrench_covariance_block(sensitivities, load_variance, level_variance,
-                            model_variance) -> tuple:
+                            model_variance, model_variance_y=None) -> tuple:
     """
     Return :func:`wrench_covariance`'s ten entries as arrays over a block of cycles.
 
@@ -135,6 +137,8 @@ def wrench_covariance_block(sensitivities, load_variance, level_variance,
     :class:`WrenchCovariance`.
     """
     kx, ky, km, jx, jy, jm = sensitivities
+    if model_variance_y is None:
+        model_variance_y = model_variance
     load_variance = np.asarray(load_variance, dtype=float)
     level_variance = np.asarray(level_variance, dtype=float)
     known_load = load_variance == load_variance
@@ -144,7 +148,7 @@ def wrench_covariance_block(sensitivities, load_variance, level_variance,
     moment = known_load | known_level
     nan = math.nan
     return (jx * jx * vf + kx * kx * vm + model_variance,
-            jy * jy * vf + ky * ky * vm + model_variance,
+            jy * jy * vf + ky * ky * vm + model_variance_y,
             np.where(known_load, vf, nan),
             np.where(moment, jm * jm * vf + km * km * vm, nan),
             jx * jy * vf + kx * ky * vm,

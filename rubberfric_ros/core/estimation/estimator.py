@@ -68,6 +68,7 @@ from rubberfric_ros.core.estimation.fall import FallShape, STATIC_SPEED
 from rubberfric_ros.core.estimation.filters import (contact_length_load, FallingLevelFilter,
                                                     GainFilter, load_contact_length, load_slope,
                                                     LoadFilter, OffsetFilter, Verdict)
+from rubberfric_ros.core.estimation.force_error import ForceError
 from rubberfric_ros.core.estimation.kinematics import (slip_state, slip_state_floats,
                                                        wheel_frame_velocity,
                                                        wheel_frame_velocity_floats)
@@ -119,6 +120,8 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
                 'load_transfer_x', 'load_transfer_y', 'load_law_exponent_std',
                 'load_law_tire_std')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
+_FORCE_ERROR_INPUTS = ('force_model_error', 'force_model_error_passes',
+                       'force_model_error_memory')
 _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
                 'effective_radius_std', 'effective_radius_walk', 'effective_radius_deflection',
                 'effective_radius_deflection_std', 'normal_load', 'vertical_stiffness')
@@ -287,6 +290,9 @@ class EstimatorConfig:
     relaxation_length_walk: float = _DEFAULTS['relaxation_length_walk']
     relaxation_source: str = _DEFAULTS['relaxation_source']
     force_model_error: float = _DEFAULTS['force_model_error']
+    force_model_error_source: str = _DEFAULTS['force_model_error_source']
+    force_model_error_passes: float = _DEFAULTS['force_model_error_passes']
+    force_model_error_memory: float = _DEFAULTS['force_model_error_memory']
     lopez_pamies_mu1: float = _DEFAULTS['lopez_pamies.mu1']
     lopez_pamies_mu2: float = _DEFAULTS['lopez_pamies.mu2']
     lopez_pamies_alpha1: float = _DEFAULTS['lopez_pamies.alpha1']
@@ -821,6 +827,11 @@ class TireEstimator:
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _OFFSET_INPUTS):
             self._offset = OffsetFilter(config.velocity_bias_std, config.velocity_bias_walk)
             self._cycle_inputs = deque(maxlen=_ACCELERATION_HISTORY)
+        if old is None or any(getattr(config, n) != getattr(old, n) for n in _FORCE_ERROR_INPUTS):
+            self._force_error = ForceError(config.force_model_error,
+                                           config.force_model_error_passes,
+                                           config.force_model_error_memory)
+        self._measured_floor = config.force_model_error_source == 'measured'
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _GAIN_INPUTS):
             self._gain = GainFilter(config.tread_gain, config.tread_gain_std,
                                     config.tread_gain_walk, bounds=_GAIN_BOUNDS)
@@ -876,6 +887,7 @@ class TireEstimator:
         self.law_schedule.reset()
         self._friction.reset()
         self._offset.reset()
+        self._force_error.reset()
         self._gain.reset()
         self._radius.reset()
         self._relaxation.reset()
@@ -1230,10 +1242,10 @@ class TireEstimator:
                         adhesion)
         # The model's own force error (pressure shape, speed-dependent sliding, carcass
         # transients, slip noise), the one a tread pass measures, adds in quadrature.
-        var_model = (c.force_model_error * fz) ** 2
+        var_model = self._model_variance(fz)
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
-        cov = wrench_covariance(d, fz_variance, slide_variance, var_model)
+        cov = wrench_covariance(d, fz_variance, slide_variance, *var_model)
         sources = self._slip_sources(stamp, wheel_speed * wheel_speed * radius_variance) \
             if self._slip_variance else None
         if extrapolated or sources is not None:
@@ -1519,7 +1531,7 @@ class TireEstimator:
             d = sensitivity_block(fz, length, model_ratio, model_angle, mu_slide, adhesion,
                                   c.pressure_exponent)
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
-                                      (c.force_model_error * fz) ** 2)
+                                      *self._model_variance(fz))
         sources = self._slip_sources(stamps, wheel * wheel * radius_variance) \
             if self._slip_variance else None
         if extrapolated or sources is not None:
@@ -1768,6 +1780,7 @@ class TireEstimator:
         update = self._update_friction(stamp, profile, prepared.pressure_variance, share)
         if update:
             self._observe('level', stamp, self._friction)
+        self._update_force_error(stamp, profile)
         self._update_offset(stamp, profile)
         self._update_gain(stamp, prepared)
         self._update_relaxation(stamp, prepared)
@@ -1803,6 +1816,32 @@ class TireEstimator:
         kept = self._cycle_inputs
         at = bisect.bisect_right([entry[0] for entry in kept], stamp) if kept else 0
         return kept[at - 1] if at > 0 else None
+
+    def _model_variance(self, fz):
+        """
+        Return the model force error's variance (Fx, Fy) [N^2] at the load ``fz`` [N] (I16).
+
+        ``force_model_error`` of Fz with ``force_model_error_source: parameter``, the measured
+        relative variance per axis with ``measured``; floats or a block's arrays.
+        """
+        if self._measured_floor:
+            vx, vy = self._force_error.variance
+            return vx * fz * fz, vy * fz * fz
+        var = (self._config.force_model_error * fz) ** 2
+        return var, var
+
+    def _update_force_error(self, stamp: float, result: ProfileResult) -> None:
+        """
+        Take this pass's tread force against the model force of its cycle (I16).
+
+        The same pair the velocity offset's innovation is (I10), before the offset moves, and
+        relative to the cycle's load: the model error a cycle's force carries.
+        """
+        inputs = self._cycle_at(stamp)
+        if inputs is None or result.fx is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
+            return
+        fz = inputs[3].normal_load
+        self._force_error.update((result.fx - inputs[5]) / fz, (result.fy - inputs[6]) / fz)
 
     def _update_offset(self, stamp: float, result: ProfileResult) -> None:
         """

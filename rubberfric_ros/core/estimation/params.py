@@ -270,6 +270,14 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     _f('force_model_error', 0.015, 1.0e-4, 1.0, "standard deviation of the brush model's force "
        "against a tread pass's measured force, relative to Fz; also the floor of force_x_std "
        'and force_y_std [-]', 'velocity_bias'),
+    _s('force_model_error_source', 'parameter', 'floor of force_x_std and force_y_std: '
+       "parameter (force_model_error) or measured (per axis, from the passes' tread force "
+       "against the model's, with force_model_error as its prior)", 'velocity_bias',
+       ('parameter', 'measured')),
+    _f('force_model_error_passes', 10.0, 1.0, 1.0e4, 'weight of force_model_error as the prior '
+       'of the measured floor, in passes [-]', 'velocity_bias'),
+    _f('force_model_error_memory', 200.0, 2.0, 1.0e5, 'memory of the measured floor, in passes '
+       '(the weight of a pass once that many have been seen) [-]', 'velocity_bias'),
     # Rubber: Lopez-Pamies shear law (filled tread, illustrative: 3 x Treloar NR).
     _f('lopez_pamies.mu1', 0.8097e6, 0.0, 1.0e9, 'Lopez-Pamies modulus mu_1 [Pa]', 'rubber'),
     _f('lopez_pamies.mu2', 5.313e1, 0.0, 1.0e9, 'Lopez-Pamies modulus mu_2 [Pa]', 'rubber'),
