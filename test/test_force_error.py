@@ -102,12 +102,10 @@ def test_on_a_bag_the_bands_floor_is_the_measured_error_of_its_passes(bundled_of
                 errors.append(((p['fx_n'] - c['fx_n']) / c['fz_n'],
                                (p['fy_n'] - c['fy_n']) / c['fz_n']))
         assert len(errors) > 20, tire
-        last = [r for r, q in zip(a, b) if r['status'] == 0][-1], \
-            [q for q in b if q['status'] == 0][-1]
         for r, q in zip(a, b):
             assert (r['fx_n'], r['fy_n'], r['fz_n']) == (q['fx_n'], q['fy_n'], q['fz_n']) \
                 or r['status'] != 0
-        r, q = last
+        r, q = ok[-1], [q for q in b if q['status'] == 0][-1]
         for axis, column in ((0, 'force_x_variance'), (1, 'force_y_variance')):
             floor = (q[column] - r[column]) / r['fz_n'] ** 2 + prior ** 2
             n = len(errors)

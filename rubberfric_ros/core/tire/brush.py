@@ -1214,8 +1214,7 @@ def slip_derivatives(material: LopezPamies, normal_load, length, width: float,
     floats = isinstance(slip_ratio, _FLOATS)
     ops = _FLOAT_OPS if floats else _ARRAYS
     where = ops.where
-    s, alpha, u = slip_ratio, slip_angle, adhesion_fraction
-    fz, length, mu = normal_load, length, mu
+    s, alpha, u, fz = slip_ratio, slip_angle, adhesion_fraction, normal_load
     if not floats:
         s, alpha, u, fz, length, mu = (np.asarray(v, dtype=float)
                                        for v in (s, alpha, u, fz, length, mu))
