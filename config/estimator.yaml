@@ -114,8 +114,10 @@
     load_acceleration_window: 0.15
     # standard deviation of a pass's measured contact length (edge detection), the measurement noise of its Fz [m]; range [1e-06, 0.1]
     contact_length_std: 0.001
-    # relative standard deviation of the load law (vertical stiffness, flat-patch chord), added to normal_load_variance [-]; range [0, 1]
+    # relative standard deviation of a pass's load beyond its contact-length noise (the quasi-static load law: the load transfer, the chord), in the innovation gate and the load NIS [-]; range [0, 1]
     load_model_error: 0.02
+    # relative standard deviation of the one-point load calibration at normal_load (the scales, the sensor's contact length there), added to normal_load_variance; the law's error away from that point is the slope's (load_law_exponent_std) [-]; range [0, 1]
+    load_calibration_error: 0.005
     # innovation gate of the load: a pass whose contact length gives a load further than this many standard deviations (filter, pass and load law together) from the filtered load is rejected [-]; range [1, 100]
     load_gate: 5.0
     # consecutive rejected passes that agree with each other and re-initialise the static load (a real change, such as payload) [-]; range [1, 100]

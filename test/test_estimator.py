@@ -448,15 +448,16 @@ def test_load_comes_from_the_passes_contact_length_and_the_model_uses_it():
     expected = combined_slip(config.material(), patch, result.friction.slip_ratio, 0.0,
                              mu=result.friction.mu_peak)
     assert result.wrench.fx == pytest.approx(float(expected.fx), rel=1e-9)
-    # One pass: the variance is the measurement's, (dFz/dl sigma_l)^2, plus the law's error
-    # at the calibration load and the slope theta of the law beyond it (a consider parameter
-    # at its prior: (Fz ln(Fz / normal_load))^2 var(theta), zero at the calibration load).
+    # One pass: the variance is the measurement's, (dFz/dl sigma_l)^2, plus the one-point
+    # calibration's error at the calibration load and the slope theta of the law beyond it
+    # (a consider parameter at its prior: (Fz ln(Fz / normal_load))^2 var(theta), zero at the
+    # calibration load).
     slope = K_Z * (length / 4) / math.sqrt(R0 ** 2 - (length / 2) ** 2)
     var = (slope * config.contact_length_std) ** 2 * (1 + 0.001 / config.load_time_constant)
     theta_variance = config.load_law_exponent_std ** 2 + config.load_law_tire_std ** 2
     law = (fz * math.log(fz / config.normal_load)) ** 2 * theta_variance
     assert result.friction.normal_load_variance == pytest.approx(
-        var + (config.load_model_error * fz) ** 2 + law, rel=1e-6)
+        var + (config.load_calibration_error * fz) ** 2 + law, rel=1e-6)
 
 
 def test_an_old_pass_falls_back_to_normal_load_and_says_so():

@@ -364,6 +364,37 @@ def test_a_corrupt_contact_length_does_not_collapse_the_load():
     assert free.at(2.1)[0] < 100.0
 
 
+def test_the_calibration_error_is_reported_and_the_law_error_gates():
+    """
+    A bias every pass shares is not in their innovations; a pass-to-pass error is.
+
+    ``calibration_error`` adds (e Fz)^2 to the reported variance only, ``relative_error`` to
+    the gate's and the NIS's only: hand-computed for one pass after a first one.
+    """
+    split = LoadFilter(1.0, 0.02, 5.0, calibration_error=0.005)
+    alike = LoadFilter(1.0, 0.02, 5.0)
+    for f in (split, alike):
+        f.update(1.0, 4000.0, 50.0 ** 2)
+        f.update(1.1, 4100.0, 50.0 ** 2)
+    # The estimate and its filter variance do not depend on the split.
+    assert split.state.coefficients == alike.state.coefficients
+    assert split.state.covariance == alike.state.covariance
+    value, variance, _ = split.at(1.1)
+    _, variance_alike, _ = alike.at(1.1)
+    p00 = split.state.covariance[0][0]
+    assert variance == pytest.approx(p00 + (0.005 * value) ** 2, rel=1e-12)
+    assert variance_alike == pytest.approx(p00 + (0.02 * value) ** 2, rel=1e-12)
+    # The second pass's NIS: innovation^2 / (prior variance predicted + r + (0.02 x 4000)^2).
+    p_predicted = 50.0 ** 2 + 50.0 ** 2 / 1.0 * 0.1
+    expected = 100.0 ** 2 / (p_predicted + 50.0 ** 2 + (0.02 * 4000.0) ** 2)
+    assert split.last_innovation == pytest.approx(100.0, rel=1e-12)
+    nis = split.last_innovation ** 2 / split.last_innovation_variance
+    assert nis == pytest.approx(expected, rel=1e-12)
+    assert alike.last_innovation_variance == split.last_innovation_variance
+    with pytest.raises(ValueError):
+        LoadFilter(1.0, 0.02, calibration_error=-1.0)
+
+
 def test_a_real_change_of_load_reinitialises_after_reinit_count_passes():
     """Payload: two passes that agree at 5000 N re-initialise c0 to their weighted mean."""
     f, _ = steady_load(reinit=2, relative_error=0.02)

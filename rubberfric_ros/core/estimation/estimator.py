@@ -115,7 +115,8 @@ _ACCELERATION_HISTORY = 64
 _NO_ACCELERATION = (0.0, 0.0)
 # Inputs of the load filter and of the friction filter: changing one restarts that filter.
 _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
-                'contact_length_std', 'load_model_error', 'vertical_stiffness', 'unloaded_radius',
+                'contact_length_std', 'load_model_error', 'load_calibration_error',
+                'vertical_stiffness', 'unloaded_radius',
                 'load_gate', 'load_reinit_count', 'normal_load', 'load_law_exponent',
                 'load_transfer_x', 'load_transfer_y', 'load_law_exponent_std',
                 'load_law_tire_std')
@@ -258,6 +259,7 @@ class EstimatorConfig:
     load_acceleration_window: float = _DEFAULTS['load_acceleration_window']
     contact_length_std: float = _DEFAULTS['contact_length_std']
     load_model_error: float = _DEFAULTS['load_model_error']
+    load_calibration_error: float = _DEFAULTS['load_calibration_error']
     load_gate: float = _DEFAULTS['load_gate']
     load_reinit_count: int = _DEFAULTS['load_reinit_count']
     load_law_exponent: float = _DEFAULTS['load_law_exponent']
@@ -805,7 +807,8 @@ class TireEstimator:
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _LOAD_INPUTS):
             self._load = LoadFilter(config.load_time_constant, config.load_model_error,
                                     config.load_gate, config.load_reinit_count,
-                                    (config.load_transfer_x, config.load_transfer_y))
+                                    (config.load_transfer_x, config.load_transfer_y),
+                                    config.load_calibration_error)
             self._accelerations = deque(maxlen=_ACCELERATION_HISTORY)
             # The load law's slope: the prior here; a vehicle's load law learns it.
             self.law_schedule = LawSchedule(config.load_law_exponent_std ** 2

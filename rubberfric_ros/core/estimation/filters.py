@@ -312,9 +312,13 @@ class LoadFilter:
 
     Process noise: c0 is a random walk whose variance grows by R per ``time_constant`` tau [s]
     (so tau is the memory of the static part), c1, c2 drift slowly (a change of payload).
-    ``relative_error`` [-] is the relative standard deviation of the load law itself, added to
-    the reported variance. Without accelerations (phi = (1, 0, 0)) this is a scalar Kalman
-    filter of a random-walk load.
+    ``relative_error`` [-] is the relative standard deviation of a pass's load beyond its
+    measurement noise (the quasi-static law: a load transfer that lags, the chord), in the
+    innovation gate and the NIS; ``calibration_error`` [-] (default: ``relative_error``) that
+    of the one-point calibration the measured loads all share, added to the reported variance.
+    A bias shared by every pass does not show in the innovations, and the pass-to-pass error
+    the filter averages away is not in its estimate, so each goes where it acts. Without
+    accelerations (phi = (1, 0, 0)) this is a scalar Kalman filter of a random-walk load.
 
     Innovation gate, as the friction level's (I4): a pass whose innovation exceeds ``gate``
     standard deviations (of the prediction, the pass and the load law's relative error
@@ -331,7 +335,8 @@ class LoadFilter:
     COEFFICIENT_DRIFT = 1.0
 
     def __init__(self, time_constant: float, relative_error: float, gate: float = math.inf,
-                 reinit_count: int = 2, prior_coefficients: tuple = (0.0, 0.0)) -> None:
+                 reinit_count: int = 2, prior_coefficients: tuple = (0.0, 0.0),
+                 calibration_error: Optional[float] = None) -> None:
         """
         Create an empty filter (no load known); ``gate`` inf: no pass is rejected.
 
@@ -348,6 +353,11 @@ class LoadFilter:
             raise ValueError(f'reinit_count must be an integer >= 1, got {reinit_count!r}')
         self.time_constant = float(time_constant)
         self.relative_error = float(relative_error)
+        calibration_error = relative_error if calibration_error is None else calibration_error
+        if not (math.isfinite(calibration_error) and calibration_error >= 0.0):
+            raise ValueError('calibration_error must be finite and >= 0, got '
+                             f'{calibration_error!r}')
+        self.calibration_error = float(calibration_error)
         self.gate = float(gate)
         self.reinit_count = reinit_count
         self.prior_coefficients = (float(prior_coefficients[0]), float(prior_coefficients[1]))
@@ -460,7 +470,7 @@ class LoadFilter:
 
         The coefficients of the latest pass at or before ``stamp`` (the first one if all are
         later) at the body ``acceleration`` (a_x, a_y) [m/s^2] of that stamp; the variance is
-        phi^T P phi with P predicted to the stamp, and the load law's relative error on top.
+        phi^T P phi with P predicted to the stamp, and the calibration's relative error on top.
         """
         history = self._history
         if not history:
@@ -482,7 +492,7 @@ class LoadFilter:
         drift = self.COEFFICIENT_DRIFT * dt
         variance = p00 + (p11 + drift) * ax * ax + (p22 + drift) * ay * ay \
             + 2.0 * (p01 * ax + p02 * ay + p12 * ax * ay)
-        variance += (self.relative_error * value) ** 2
+        variance += (self.calibration_error * value) ** 2
         return value, variance, stamp - state.stamp
 
 

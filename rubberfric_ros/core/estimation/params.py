@@ -164,8 +164,13 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'c2 a_y; 0 = no load-transfer term [s]', 'load'),
     _f('contact_length_std', 1.0e-3, 1.0e-6, 0.1, "standard deviation of a pass's measured "
        'contact length (edge detection), the measurement noise of its Fz [m]', 'load'),
-    _f('load_model_error', 0.02, 0.0, 1.0, 'relative standard deviation of the load law '
-       '(vertical stiffness, flat-patch chord), added to normal_load_variance [-]', 'load'),
+    _f('load_model_error', 0.02, 0.0, 1.0, "relative standard deviation of a pass's load beyond "
+       'its contact-length noise (the quasi-static load law: the load transfer, the chord), in '
+       'the innovation gate and the load NIS [-]', 'load'),
+    _f('load_calibration_error', 0.005, 0.0, 1.0, 'relative standard deviation of the '
+       "one-point load calibration at normal_load (the scales, the sensor's contact length "
+       "there), added to normal_load_variance; the law's error away from that point is the "
+       "slope's (load_law_exponent_std) [-]", 'load'),
     _f('load_gate', 5.0, 1.0, 100.0, 'innovation gate of the load: a pass whose contact length '
        'gives a load further than this many standard deviations (filter, pass and load law '
        'together) from the filtered load is rejected [-]', 'load'),
