@@ -86,6 +86,14 @@ def test_the_calibrated_file_loads_and_starts_from_what_was_learned(world, calib
         assert f'load_law_exponent: {config.load_law_exponent!r}' in text
         # The learned fall of the sliding friction with sliding speed is the next prior.
         assert f'mu_fall: {config.mu_fall!r}' in text and config.mu_fall_std < 0.3
+        # So is the rolling radius's fall with load, eta (I13), learned from the load swings
+        # of the drive below its prior std 0.3, and the restarted filter holds it.
+        assert f'effective_radius_deflection: {config.effective_radius_deflection!r}' in text
+        assert 0.0 < config.effective_radius_deflection_std < 0.9 * 0.3
+        eta, variance = vehicle.channels[tire].estimator.rolling_radius_share()
+        assert eta == config.effective_radius_deflection
+        assert math.sqrt(variance) == pytest.approx(config.effective_radius_deflection_std,
+                                                    rel=1e-12)
         # What the user gave is kept: the one-point calibration and the geometry.
         assert config.normal_load == original.estimator().channels[tire].config.normal_load
     theta, variance = vehicle.load_law.thetas()[setup.tires[0]]
@@ -154,6 +162,26 @@ def test_calibrated_parameters_are_only_what_was_learned():
 
 # --- the node ----------------------------------------------------------------------------------
 
+def test_the_message_carries_every_learned_field():
+    from builtin_interfaces.msg import Time
+    from rubberfric_msgs.msg import TireCalibration as TireCalibrationMsg
+    from rubberfric_ros.node.calibration import calibration_message
+    names = [n for n in TireCalibration.__dataclass_fields__ if n not in ('tire', 'stamp',
+                                                                           'passes')]
+    # Each field a value of its own, so a field copied into another's slot shows.
+    cal = TireCalibration('rl', 12.5, 321, **{n: 0.001 * (k + 1) for k, n in enumerate(names)})
+    msg = calibration_message(cal, Time(sec=12, nanosec=500000000))
+    assert msg.tire == 'rl' and msg.passes == 321 and msg.header.stamp.sec == 12
+    assert msg.effective_radius_deflection == cal.effective_radius_deflection
+    assert msg.effective_radius_deflection_std == cal.effective_radius_deflection_std
+    for name in names:
+        assert getattr(msg, name) == getattr(cal, name), name
+    # Every float of the message is a field of the record (none left at its default).
+    floats = [n for n, t in TireCalibrationMsg.get_fields_and_field_types().items()
+              if t == 'double']
+    assert sorted(floats) == sorted(names)
+
+
 TIRES = ('fl', 'fr')
 
 
@@ -168,8 +196,12 @@ def test_the_node_publishes_diagnoses_and_saves_its_calibration(tmp_path):
         assert '/fl/calibration' in topics and '/fr/calibration' in topics
         shown = dict(node.out)['/fl/calibration']
         assert "tire='fl'" in shown and 'vehicle_mass=1200.0' in shown
+        # Nothing learned yet: the rolling radius's fall with load is at its prior 0 +- 0.3.
+        assert 'effective_radius_deflection=0.0' in shown
+        assert 'effective_radius_deflection_std=0.3' in shown
         values = {kv.key: kv.value for kv in node.node.diagnostics('fl').values}
         assert values['calibration.vehicle_mass'] == '1200'
+        assert values['calibration.effective_radius_deflection_std'] == '0.3'
         assert values['calibration.passes'] == '0'
         response = node.node._calibration._on_save(Trigger.Request(), Trigger.Response())
         assert response.success, response.message

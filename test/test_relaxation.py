@@ -22,7 +22,8 @@ written in this file), and a tread element travelling through the patch at V_c i
 into its deformation (quadrature here, not the estimator's slope-at-the-centre reading),
 reported through a gain error with slip noise and a lateral velocity bias the estimator does
 not see. Then the bundled slalom of the realistic world (whose relaxation length comes from its
-own carcass and MF 6.1's law, ``sim/``) and a saved calibration read back.
+own carcass and MF 6.1's law, ``sim/``) and a saved calibration read back: the relaxation
+length, the rolling radius and its fall with load restart where the drive left them.
 """
 
 import io
@@ -275,9 +276,23 @@ def test_the_bundled_slalom_teaches_the_world_relaxation_length_and_it_is_kept(t
                                          setup.tires, learned, 'test'))
     again = vehicle_setup(str(saved)).estimator()
     for name, cal in learned.items():
-        sigma, variance = again.channels[name].estimator.relaxation_length()
+        restarted = again.channels[name].estimator
+        sigma, variance = restarted.relaxation_length()
         assert sigma == pytest.approx(cal.relaxation_length, rel=1e-12)
         assert math.sqrt(variance) == pytest.approx(cal.relaxation_length_std, rel=1e-12)
+        # The rolling radius and its fall with load restart where the drive left them (I13):
+        # eta learned from the slalom's load swings, not its prior 0 +- 0.3 again.
+        before = vehicle.channels[name].estimator
+        assert cal.effective_radius_deflection_std < 0.9 * 0.3
+        assert (cal.effective_radius_deflection, cal.effective_radius_deflection_std ** 2) == \
+            pytest.approx(before.rolling_radius_share(), rel=1e-12)
+        eta, eta_variance = restarted.rolling_radius_share()
+        assert eta == pytest.approx(cal.effective_radius_deflection, rel=1e-12, abs=1e-15)
+        assert math.sqrt(eta_variance) == pytest.approx(cal.effective_radius_deflection_std,
+                                                        rel=1e-12)
+        radius, radius_variance = restarted.rolling_radius()
+        assert radius == pytest.approx(cal.effective_radius, rel=1e-12)
+        assert math.sqrt(radius_variance) == pytest.approx(cal.effective_radius_std, rel=1e-12)
 
 
 def test_the_learned_relaxation_length_is_kept_in_the_calibration():

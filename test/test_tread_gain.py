@@ -294,3 +294,21 @@ def test_the_learned_radius_is_kept_in_the_calibration():
                                      effective_radius_std=2e-4)}
     assert calibrated_parameters(learned)['fl'] == {'effective_radius': 0.3071,
                                                     'effective_radius_std': 2e-4}
+    # Its fall with load is kept beside it, as learned; where eta was not learned (NaN, its
+    # prior std 0) nothing is written and the parameter stays the user's.
+    learned = {'fl': TireCalibration('fl', 1.0, 10, effective_radius=0.3071,
+                                     effective_radius_std=2e-4,
+                                     effective_radius_deflection=0.137,
+                                     effective_radius_deflection_std=0.021),
+               'fr': TireCalibration('fr', 1.0, 10, effective_radius=0.3071,
+                                     effective_radius_std=2e-4,
+                                     effective_radius_deflection=0.0)}
+    kept = calibrated_parameters(learned)
+    assert kept['fl'] == {'effective_radius': 0.3071, 'effective_radius_std': 2e-4,
+                          'effective_radius_deflection': 0.137,
+                          'effective_radius_deflection_std': 0.021}
+    assert kept['fr'] == {'effective_radius': 0.3071, 'effective_radius_std': 2e-4}
+    # A std of 0 would fix eta for good (the parameter's meaning of 0): it stays learnable.
+    sure = calibrated_parameters({'fl': TireCalibration(
+        'fl', 1.0, 10, effective_radius_deflection=0.2, effective_radius_deflection_std=0.0)})
+    assert sure['fl']['effective_radius_deflection_std'] > 0.0

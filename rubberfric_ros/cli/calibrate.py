@@ -52,6 +52,7 @@ def _row(cal) -> str:
             return '-'
         return f'{value:.{digits}f} +- {std:.{digits}f}' if math.isfinite(std) else \
             f'{value:.{digits}f}'
+    eta = cal.effective_radius_deflection
     return (f'{cal.tire or "-":6} {cal.passes:7d}  '
             f'{show(cal.load_law_exponent, cal.load_law_exponent_std, 3):>16}  '
             f'{show(cal.static_load, cal.static_load_std, 0):>14}  '
@@ -59,6 +60,7 @@ def _row(cal) -> str:
             f'{show(cal.load_transfer_y, cal.load_transfer_y_std, 0):>12}  '
             f'{show(cal.tread_gain, cal.tread_gain_std, 3):>14}  '
             f'{show(1e3 * cal.effective_radius, 1e3 * cal.effective_radius_std, 2):>16}  '
+            f'{show(eta, cal.effective_radius_deflection_std, 3):>14}  '
             f'{show(cal.relaxation_length, cal.relaxation_length_std, 3):>14}  '
             f'{show(cal.static_friction, cal.static_friction_std, 3):>14}  '
             f'{show(cal.sliding_fall, cal.sliding_fall_std, 3):>14}  '
@@ -120,8 +122,8 @@ def run(args) -> int:
     partial.replace(out)
     sys.stdout.write(f'{"tire":6} {"passes":>7}  {"load-law slope":>16}  {"static Fz [N]":>14}  '
                      f'{"c1 [N s2/m]":>12}  {"c2 [N s2/m]":>12}  {"tread gain":>14}  '
-                     f'{"R_e [mm]":>16}  {"sigma [m]":>14}  {"mu static":>14}  {"fall f":>14}  '
-                     f'{"tilt k0":>14}\n')
+                     f'{"R_e [mm]":>16}  {"R_e fall eta":>14}  {"sigma [m]":>14}  '
+                     f'{"mu static":>14}  {"fall f":>14}  {"tilt k0":>14}\n')
     for cal in learned.values():
         sys.stdout.write(_row(cal) + '\n')
     mass = next(iter(learned.values())).vehicle_mass if learned else math.nan

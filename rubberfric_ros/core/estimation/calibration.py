@@ -19,10 +19,11 @@ The calibration a vehicle's estimators learned from the drive, and the parameter
 standard deviation; NaN for what is not learned): the vehicle mass and each tire's load-law
 slope (:mod:`.load_law`, with ``vehicle_mass``), the static load and the load transfer of the
 load filter, the static friction level and the fall of the sliding friction with sliding
-speed (I12), the tread sensor's gain (with ``tread_gain_std`` above 0), the rolling radius and
-the relaxation length (I13, I14, with their ``_std`` above 0), the pressure's forward lean
-(I15, with ``pressure_tilt_std`` above 0), and the relative bias
-of the friction passes. :func:`calibrated_parameters`
+speed (I12), the tread sensor's gain (with ``tread_gain_std`` above 0), the rolling radius
+and its fall with load, eta (I13, with ``effective_radius_std`` and
+``effective_radius_deflection_std`` above 0), the relaxation length (I14, with its ``_std``
+above 0), the pressure's forward lean (I15, with ``pressure_tilt_std`` above 0), and the
+relative bias of the friction passes. :func:`calibrated_parameters`
 turns it into the parameters a node starts from (the slope, the transfer, the fall and the
 mass as the new priors, their standard deviations as the new prior widths), which
 :func:`rubberfric_ros.support.calibration_file.parameters_document` writes as a parameters
@@ -68,6 +69,8 @@ class TireCalibration:
     tread_gain_std: float = _NAN
     effective_radius: float = _NAN
     effective_radius_std: float = _NAN
+    effective_radius_deflection: float = _NAN
+    effective_radius_deflection_std: float = _NAN
     relaxation_length: float = _NAN
     relaxation_length_std: float = _NAN
     static_friction: float = _NAN
@@ -124,6 +127,11 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
         radius, radius_variance = estimator.rolling_radius()
         if math.isfinite(radius_variance):
             values.update(effective_radius=radius, effective_radius_std=_std(radius_variance))
+            share, share_variance = estimator.rolling_radius_share()
+            if math.isfinite(share_variance):
+                # Its fall with load: without it a restart learns it again from its prior.
+                values.update(effective_radius_deflection=share,
+                              effective_radius_deflection_std=_std(share_variance))
         elif math.isfinite(bias):
             # The friction passes read (1 + L b) too high: b is the tread's gain error as far
             # as it is one (the pressure shape's share is not told apart from it).
@@ -157,7 +165,8 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
     prior, the fall of the sliding friction with sliding speed (``mu_fall``, ``mu_fall_std``:
     the tread's; the static level is the road's and is not kept), the tread sensor's gain
     (``tread_gain``, ``tread_gain_std``), the rolling radius (``effective_radius``,
-    ``effective_radius_std``), the relaxation length (``relaxation_length``,
+    ``effective_radius_std``) and its fall with load (``effective_radius_deflection``,
+    ``effective_radius_deflection_std``), the relaxation length (``relaxation_length``,
     ``relaxation_length_std``), the pressure's lean (``pressure_tilt``,
     ``pressure_tilt_speed`` and their ``_std``), and ``vehicle_mass`` under
     the node (key ``None``) when it was learned.
@@ -179,6 +188,13 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
         if math.isfinite(cal.effective_radius) and math.isfinite(cal.effective_radius_std):
             own['effective_radius'] = float(min(max(cal.effective_radius, 0.01), 5.0))
             own['effective_radius_std'] = float(min(max(cal.effective_radius_std, 1e-5), 0.05))
+        if math.isfinite(cal.effective_radius_deflection) \
+                and math.isfinite(cal.effective_radius_deflection_std):
+            # eta restarts where it was, as sure as it was (a std of 0 would fix it for good).
+            own['effective_radius_deflection'] = float(
+                min(max(cal.effective_radius_deflection, 0.0), 1.0))
+            own['effective_radius_deflection_std'] = float(
+                min(max(cal.effective_radius_deflection_std, 1e-4), 1.0))
         if math.isfinite(cal.relaxation_length) and math.isfinite(cal.relaxation_length_std):
             # The carcass's: it restarts where it was, as sure as it was.
             own['relaxation_length'] = float(min(max(cal.relaxation_length, 0.01), 10.0))

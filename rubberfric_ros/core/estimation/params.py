@@ -241,8 +241,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        '[m/sqrt(s)]', 'tread_gain'),
     _f('effective_radius_deflection', 0.0, 0.0, 1.0, 'prior of eta, the share of the '
        'vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius '
-       'falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, learned '
-       'with R_e [-]', 'tread_gain'),
+       'falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, at start '
+       '(a saved calibration keeps the learned eta and its std); learned with R_e [-]',
+       'tread_gain'),
     _f('effective_radius_deflection_std', 0.3, 0.0, 1.0, 'prior standard deviation of eta, '
        'learned from the passes near free rolling at the loads of their cycles (0.3: a radius '
        'that falls by anything from 0 to about 2/3 of the deflection); 0 = eta stays '
