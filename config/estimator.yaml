@@ -167,7 +167,7 @@
     effective_radius_std: 0.002
     # random-walk rate of the learned R_e [m/sqrt(s)]; range [0, 0.01]
     effective_radius_walk: 0.0001
-    # prior of eta, the share of the vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, learned with R_e [-]; range [0, 1]
+    # prior of eta, the share of the vertical deflection (Fz - normal_load) / vertical_stiffness by which the rolling radius falls with load: R_e(Fz) = R_e - eta (Fz - normal_load) / vertical_stiffness, at start (a saved calibration keeps the learned eta and its std); learned with R_e [-]; range [0, 1]
     effective_radius_deflection: 0.0
     # prior standard deviation of eta, learned from the passes near free rolling at the loads of their cycles (0.3: a radius that falls by anything from 0 to about 2/3 of the deflection); 0 = eta stays effective_radius_deflection [-]; range [0, 1]
     effective_radius_deflection_std: 0.3

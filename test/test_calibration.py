@@ -166,8 +166,8 @@ def test_the_message_carries_every_learned_field():
     from builtin_interfaces.msg import Time
     from rubberfric_msgs.msg import TireCalibration as TireCalibrationMsg
     from rubberfric_ros.node.calibration import calibration_message
-    names = [n for n in TireCalibration.__dataclass_fields__ if n not in ('tire', 'stamp',
-                                                                           'passes')]
+    record = ('tire', 'stamp', 'passes')
+    names = [n for n in TireCalibration.__dataclass_fields__ if n not in record]
     # Each field a value of its own, so a field copied into another's slot shows.
     cal = TireCalibration('rl', 12.5, 321, **{n: 0.001 * (k + 1) for k, n in enumerate(names)})
     msg = calibration_message(cal, Time(sec=12, nanosec=500000000))

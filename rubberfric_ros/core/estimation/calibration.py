@@ -124,6 +124,11 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
         if math.isfinite(gain_variance):
             # The sensor's gain, a state of its own (learned from the adhesion slopes).
             values.update(tread_gain=gain, tread_gain_std=_std(gain_variance))
+        elif math.isfinite(bias):
+            # The friction passes read (1 + L b) too high: b is the tread's gain error as far
+            # as it is one (the pressure shape's share is not told apart from it); a learned
+            # gain, a state of its own, is the better figure.
+            values.update(tread_gain=1.0 + bias, tread_gain_std=_std(bias_variance))
         radius, radius_variance = estimator.rolling_radius()
         if math.isfinite(radius_variance):
             values.update(effective_radius=radius, effective_radius_std=_std(radius_variance))
@@ -132,10 +137,6 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
                 # Its fall with load: without it a restart learns it again from its prior.
                 values.update(effective_radius_deflection=share,
                               effective_radius_deflection_std=_std(share_variance))
-        elif math.isfinite(bias):
-            # The friction passes read (1 + L b) too high: b is the tread's gain error as far
-            # as it is one (the pressure shape's share is not told apart from it).
-            values.update(tread_gain=1.0 + bias, tread_gain_std=_std(bias_variance))
         sigma, sigma_variance = estimator.relaxation_length()
         if math.isfinite(sigma_variance):
             # The lag of the adhesion slope behind the kinematic slip (I14).
