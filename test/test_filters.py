@@ -24,7 +24,7 @@ geometry of a chord; the velocity-offset filter against the same numpy Kalman fi
 
 import math
 
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 import numpy as np
 import pytest
@@ -75,14 +75,18 @@ def test_a_constant_truth_is_tracked_within_the_reported_uncertainty(truth, sigm
 @settings(max_examples=40, deadline=None)
 @given(before=st.floats(0.8, 1.2), after=st.floats(0.1, 0.6), reinit=st.integers(1, 5),
        seed=st.integers(0, 2 ** 32))
+@example(before=1.0, after=0.5, reinit=5, seed=36270699)
 def test_a_real_step_is_accepted_after_reinit_count_passes(before, after, reinit, seed):
     rng = np.random.default_rng(seed)
     sigma = 0.01
     f = level(prior=before, prior_std=0.1, walk=0.01, gate=3.0, reinit=reinit)
     for k in range(30):
         f.update(0.1 * k, before + rng.normal(0.0, sigma), sigma ** 2)
-    verdicts = [f.update(3.0 + 0.1 * k, after + rng.normal(0.0, sigma), sigma ** 2)
-                for k in range(reinit)]
+    # The run re-initialises once its passes agree within the gate of their own mean: noise
+    # kept within 1.4 sigma keeps any two within 2.8 of it (a normal draw of five passes
+    # would disagree by chance about once in a hundred, hypothesis found one: seed 36270699).
+    noise = np.clip(rng.normal(0.0, sigma, reinit), -1.4 * sigma, 1.4 * sigma)
+    verdicts = [f.update(3.0 + 0.1 * k, after + noise[k], sigma ** 2) for k in range(reinit)]
     # Every pass of the run but the last is rejected; the last re-initialises.
     assert verdicts[:-1] == [Verdict.REJECTED] * (reinit - 1)
     assert verdicts[-1] == Verdict.REINITIALISED
