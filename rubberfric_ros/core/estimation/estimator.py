@@ -121,7 +121,16 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
                 'load_law_tire_std')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
 _FORCE_ERROR_INPUTS = ('force_model_error', 'force_model_error_passes',
-                       'force_model_error_memory')
+                       'force_model_error_memory', 'force_model_error_source')
+# The measured floor's force rate (measured_rate, I16): the model force's backward difference
+# over this window [s], of the order of the relaxation's time constant sigma / V (20-50 ms at
+# 10-20 m/s), which resolves a brake's release and averages the cycles' noise; no rate across
+# a gap longer than _RATE_GAP [s] (a restart).
+_RATE_WINDOW = 0.05
+_RATE_GAP = 0.5
+# The rate at which the prior's b = 0 weighs as much as its a = force_model_error^2 [1/s]:
+# one Fz per second, a brake applied or released in about a second.
+_RATE_SCALE = 1.0
 _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
                 'effective_radius_std', 'effective_radius_walk', 'effective_radius_deflection',
                 'effective_radius_deflection_std', 'normal_load', 'vertical_stiffness')
@@ -577,6 +586,26 @@ def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ra
             _memory_step(state[4], k, *steering))
 
 
+def _force_rate(kept: deque, stamp: float, fx: float, fy: float, fz: float) -> tuple:
+    """
+    Return the model force's rate over the load (x, y) [1/s] at an OK cycle, kept in ``kept``.
+
+    ``kept`` holds (stamp, fx, fy, rate x, rate y) of the latest OK cycles; the rate is the
+    backward difference to the latest of them at least _RATE_WINDOW before (the oldest if none
+    is): 0 at the first cycle and after a gap or a restart (measured_rate, I16).
+    """
+    if kept and not 0.0 < stamp - kept[-1][0] <= _RATE_GAP:
+        kept.clear()
+    while len(kept) > 1 and stamp - kept[1][0] >= _RATE_WINDOW:
+        kept.popleft()
+    rates = (0.0, 0.0)
+    if kept:
+        dt = stamp - kept[0][0]
+        rates = ((fx - kept[0][1]) / (dt * fz), (fy - kept[0][2]) / (dt * fz))
+    kept.append((stamp, fx, fy) + rates)
+    return rates
+
+
 def _memory_step(memory: Optional[tuple], k: float, horizon: float, base: float) -> tuple:
     """
     Return (base, A_0, ..., A_L): the relaxed weights of the last intervals' slope changes.
@@ -828,10 +857,14 @@ class TireEstimator:
             self._offset = OffsetFilter(config.velocity_bias_std, config.velocity_bias_walk)
             self._cycle_inputs = deque(maxlen=_ACCELERATION_HISTORY)
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _FORCE_ERROR_INPUTS):
-            self._force_error = ForceError(config.force_model_error,
-                                           config.force_model_error_passes,
-                                           config.force_model_error_memory)
-        self._measured_floor = config.force_model_error_source == 'measured'
+            self._force_error = ForceError(
+                config.force_model_error, config.force_model_error_passes,
+                config.force_model_error_memory,
+                _RATE_SCALE if config.force_model_error_source == 'measured_rate' else 0.0)
+            # (stamp, fx, fy, rate x, rate y) of the latest OK cycles (measured_rate only).
+            self._force_rates = deque(maxlen=2 * _ACCELERATION_HISTORY)
+        self._measured_floor = config.force_model_error_source != 'parameter'
+        self._rate_floor = config.force_model_error_source == 'measured_rate'
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _GAIN_INPUTS):
             self._gain = GainFilter(config.tread_gain, config.tread_gain_std,
                                     config.tread_gain_walk, bounds=_GAIN_BOUNDS)
@@ -888,6 +921,7 @@ class TireEstimator:
         self._friction.reset()
         self._offset.reset()
         self._force_error.reset()
+        self._force_rates.clear()
         self._gain.reset()
         self._radius.reset()
         self._relaxation.reset()
@@ -1242,7 +1276,8 @@ class TireEstimator:
                         adhesion)
         # The model's own force error (pressure shape, speed-dependent sliding, carcass
         # transients, slip noise), the one a tread pass measures, adds in quadrature.
-        var_model = self._model_variance(fz)
+        var_model = self._model_variance(
+            fz, _force_rate(self._force_rates, stamp, fx, fy, fz) if self._rate_floor else None)
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
         cov = wrench_covariance(d, fz_variance, slide_variance, *var_model)
@@ -1530,8 +1565,15 @@ class TireEstimator:
         else:
             d = sensitivity_block(fz, length, model_ratio, model_angle, mu_slide, adhesion,
                                   c.pressure_exponent)
+        rates = None
+        if self._rate_floor:
+            # On a copy: a block that returns None changes nothing.
+            kept_rates = deque(self._force_rates, maxlen=self._force_rates.maxlen)
+            rates = [_force_rate(kept_rates, t, x, y, z) for t, x, y, z in zip(
+                stamps, fx.tolist(), fy.tolist(), fz.tolist())]
+            rates = tuple(np.array(column, dtype=float) for column in zip(*rates))
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
-                                      *self._model_variance(fz))
+                                      *self._model_variance(fz, rates))
         sources = self._slip_sources(stamps, wheel * wheel * radius_variance) \
             if self._slip_variance else None
         if extrapolated or sources is not None:
@@ -1579,6 +1621,8 @@ class TireEstimator:
                         length.tolist()[tail], mu_slide.tolist()[tail], mu_h.tolist()[tail],
                         sliding.tolist()[tail], radius.tolist()[tail]))
         self._last = out[-1].friction
+        if self._rate_floor:
+            self._force_rates = kept_rates
         if sigma > 0.0:
             self._transient = transient
         if self._relaxation.enabled:
@@ -1817,15 +1861,17 @@ class TireEstimator:
         at = bisect.bisect_right([entry[0] for entry in kept], stamp) if kept else 0
         return kept[at - 1] if at > 0 else None
 
-    def _model_variance(self, fz):
+    def _model_variance(self, fz, rates=None):
         """
         Return the model force error's variance (Fx, Fy) [N^2] at the load ``fz`` [N] (I16).
 
         ``force_model_error`` of Fz with ``force_model_error_source: parameter``, the measured
-        relative variance per axis with ``measured``; floats or a block's arrays.
+        relative variance per axis with ``measured``, and at the cycle's force ``rates``
+        [1/s] with ``measured_rate``; floats or a block's arrays.
         """
         if self._measured_floor:
-            vx, vy = self._force_error.variance
+            vx, vy = self._force_error.variance if rates is None \
+                else self._force_error.variance_at(*rates)
             return vx * fz * fz, vy * fz * fz
         var = (self._config.force_model_error * fz) ** 2
         return var, var
@@ -1841,7 +1887,14 @@ class TireEstimator:
         if inputs is None or result.fx is None or not 0.0 <= stamp - inputs[0] <= _OFFSET_MAX_AGE:
             return
         fz = inputs[3].normal_load
-        self._force_error.update((result.fx - inputs[5]) / fz, (result.fy - inputs[6]) / fz)
+        rates = (0.0, 0.0)
+        if self._rate_floor:
+            kept = self._force_rates
+            at = bisect.bisect_right([entry[0] for entry in kept], inputs[0])
+            if at and kept[at - 1][0] == inputs[0]:
+                rates = kept[at - 1][3:5]
+        self._force_error.update((result.fx - inputs[5]) / fz, (result.fy - inputs[6]) / fz,
+                                 *rates)
 
     def _update_offset(self, stamp: float, result: ProfileResult) -> None:
         """

@@ -272,8 +272,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'and force_y_std [-]', 'velocity_bias'),
     _s('force_model_error_source', 'parameter', 'floor of force_x_std and force_y_std: '
        "parameter (force_model_error) or measured (per axis, from the passes' tread force "
-       "against the model's, with force_model_error as its prior)", 'velocity_bias',
-       ('parameter', 'measured')),
+       "against the model's, with force_model_error as its prior) or measured_rate (the same, "
+       "growing with the square of the model force's rate: an uncertain lag)", 'velocity_bias',
+       ('parameter', 'measured', 'measured_rate')),
     _f('force_model_error_passes', 10.0, 1.0, 1.0e4, 'weight of force_model_error as the prior '
        'of the measured floor, in passes [-]', 'velocity_bias'),
     _f('force_model_error_memory', 200.0, 2.0, 1.0e5, 'memory of the measured floor, in passes '
