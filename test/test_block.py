@@ -138,6 +138,9 @@ CONFIGS = {
     'slip variance, learned radius': {'steering_joint': 'steer', 'relaxation_length': 0.3,
                                       'effective_radius_std': 0.01,
                                       'slip_variance': 'measured'},
+    # The floor's force rate is a scan over the block, carried into the next one.
+    'rate floor, steered': {'steering_joint': 'steer', 'relaxation_length': 0.3,
+                            'force_model_error_source': 'measured_rate'},
 }
 
 

@@ -121,16 +121,17 @@ _LOAD_INPUTS = ('load_source', 'load_time_constant', 'load_acceleration_window',
                 'load_law_tire_std')
 _OFFSET_INPUTS = ('velocity_bias_std', 'velocity_bias_walk')
 _FORCE_ERROR_INPUTS = ('force_model_error', 'force_model_error_passes',
-                       'force_model_error_memory', 'force_model_error_source')
+                       'force_model_error_memory', 'force_model_error_source',
+                       'relaxation_length', 'relaxation_length_std')
 # The measured floor's force rate (measured_rate, I16): the model force's backward difference
 # over this window [s], of the order of the relaxation's time constant sigma / V (20-50 ms at
 # 10-20 m/s), which resolves a brake's release and averages the cycles' noise; no rate across
 # a gap longer than _RATE_GAP [s] (a restart).
 _RATE_WINDOW = 0.05
 _RATE_GAP = 0.5
-# The rate at which the prior's b = 0 weighs as much as its a = force_model_error^2 [1/s]:
-# one Fz per second, a brake applied or released in about a second.
-_RATE_SCALE = 1.0
+# The prior of the relaxation length's relative error, when relaxation_length_std is 0: the
+# third a nominal value is known to (0.15 m of 0.45 m, relaxation_length_std's advice) [-].
+_LAG_PRIOR_SHARE = 1.0 / 3.0
 _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_radius',
                 'effective_radius_std', 'effective_radius_walk', 'effective_radius_deflection',
                 'effective_radius_deflection_std', 'normal_load', 'vertical_stiffness')
@@ -586,13 +587,16 @@ def _relaxation_step(state: Optional[tuple], stamp: float, speed: float, slip_ra
             _memory_step(state[4], k, *steering))
 
 
-def _force_rate(kept: deque, stamp: float, fx: float, fy: float, fz: float) -> tuple:
+def _force_rate(kept: deque, stamp: float, fx: float, fy: float, fz: float,
+                lag: float) -> tuple:
     """
-    Return the model force's rate over the load (x, y) [1/s] at an OK cycle, kept in ``kept``.
+    Return the force the relaxation holds back over the load (x, y) [-] at an OK cycle.
 
-    ``kept`` holds (stamp, fx, fy, rate x, rate y) of the latest OK cycles; the rate is the
-    backward difference to the latest of them at least _RATE_WINDOW before (the oldest if none
-    is): 0 at the first cycle and after a gap or a restart (measured_rate, I16).
+    ``lag`` [s] the relaxation's time constant sigma / V: ``lag dF/dt / Fz``, about
+    ``(F(s) - F(s')) / Fz`` of the kinematic slip s and the relaxed s' (measured_rate, I16).
+    ``kept`` holds (stamp, fx, fy, x, y) of the latest OK cycles; dF/dt is the backward
+    difference to the latest of them at least _RATE_WINDOW before (the oldest if none is): 0 at
+    the first cycle and after a gap or a restart.
     """
     if kept and not 0.0 < stamp - kept[-1][0] <= _RATE_GAP:
         kept.clear()
@@ -601,7 +605,8 @@ def _force_rate(kept: deque, stamp: float, fx: float, fy: float, fz: float) -> t
     rates = (0.0, 0.0)
     if kept:
         dt = stamp - kept[0][0]
-        rates = ((fx - kept[0][1]) / (dt * fz), (fy - kept[0][2]) / (dt * fz))
+        scale = lag / (dt * fz)
+        rates = ((fx - kept[0][1]) * scale, (fy - kept[0][2]) * scale)
     kept.append((stamp, fx, fy) + rates)
     return rates
 
@@ -860,7 +865,10 @@ class TireEstimator:
             self._force_error = ForceError(
                 config.force_model_error, config.force_model_error_passes,
                 config.force_model_error_memory,
-                _RATE_SCALE if config.force_model_error_source == 'measured_rate' else 0.0)
+                config.force_model_error if config.force_model_error_source == 'measured_rate'
+                else 0.0, (config.relaxation_length_std / config.relaxation_length
+                           if config.relaxation_length_std > 0.0 and config.relaxation_length > 0
+                           else _LAG_PRIOR_SHARE) ** 2)
             # (stamp, fx, fy, rate x, rate y) of the latest OK cycles (measured_rate only).
             self._force_rates = deque(maxlen=2 * _ACCELERATION_HISTORY)
         self._measured_floor = config.force_model_error_source != 'parameter'
@@ -1276,8 +1284,11 @@ class TireEstimator:
                         adhesion)
         # The model's own force error (pressure shape, speed-dependent sliding, carcass
         # transients, slip noise), the one a tread pass measures, adds in quadrature.
-        var_model = self._model_variance(
-            fz, _force_rate(self._force_rates, stamp, fx, fy, fz) if self._rate_floor else None)
+        rates = None
+        if self._rate_floor:
+            sigma = self._relaxation.at(stamp)[0] if self._learned_lag else c.relaxation_length
+            rates = _force_rate(self._force_rates, stamp, fx, fy, fz, sigma / centre_speed)
+        var_model = self._model_variance(fz, rates)
         # With load and level both parameters nothing propagates: Fx and Fy keep the model
         # error floor and Mz has no variance (NaN).
         cov = wrench_covariance(d, fz_variance, slide_variance, *var_model)
@@ -1569,8 +1580,10 @@ class TireEstimator:
         if self._rate_floor:
             # On a copy: a block that returns None changes nothing.
             kept_rates = deque(self._force_rates, maxlen=self._force_rates.maxlen)
-            rates = [_force_rate(kept_rates, t, x, y, z) for t, x, y, z in zip(
-                stamps, fx.tolist(), fy.tolist(), fz.tolist())]
+            learned = self._relaxation.at if self._learned_lag else None
+            rates = [_force_rate(kept_rates, t, x, y, z, (learned(t)[0] if learned else sigma) / v)
+                     for t, x, y, z, v in zip(stamps, fx.tolist(), fy.tolist(), fz.tolist(),
+                                              centre_speed.tolist())]
             rates = tuple(np.array(column, dtype=float) for column in zip(*rates))
         cov = wrench_covariance_block(d, fz_variance, slide_variance,
                                       *self._model_variance(fz, rates))

@@ -26,13 +26,14 @@ change of the road or the tire is followed. The tread force's own noise is insid
 tens of newtons on the bundled sensors, a few tenths of a per cent of Fz): the measured floor
 errs on the wide side by that much.
 
-With ``rate_scale`` above 0 the floor also grows with the rate of the model's force,
-``e^2 ~ a + b r^2`` with ``r = (dF/dt) / Fz`` [1/s]: a model whose force runs an uncertain
-time ``tau`` ahead of or behind the tire's (the relaxation length's error over the speed, the
-inputs' latency) errs by ``tau dF/dt``, so ``b`` is the lag's mean square [s^2]. ``a`` and
-``b`` are fitted per axis by running least squares with the same weights as the mean; the
-prior is ``a = force_model_error^2`` and ``b = 0``, each worth ``prior_passes`` passes (``b``'s
-at the rate ``rate_scale``).
+With ``rate_scale`` above 0 the floor also grows with the force the tire's relaxation holds
+back, ``e^2 ~ a + b r^2`` with ``r = (sigma / V) (dF/dt) / Fz`` [-] (about the model force at
+the kinematic slip minus that at the relaxed slip, over Fz): a relaxation length off by a share
+``d`` of itself makes the model's force run ``d sigma / V`` ahead of or behind the tire's, an
+error ``d r``, so ``b`` is ``d``'s mean square. ``a`` and ``b`` are fitted per axis by running
+least squares with the same weights as the mean, from the prior ``a = force_model_error^2``
+and ``b = lag_prior``, worth ``prior_passes`` passes: half at a steady force, half at
+``r = rate_scale``.
 """
 
 from __future__ import annotations
@@ -46,16 +47,18 @@ class ForceError:
     """Running relative variance of the model force's error per axis (x, y) [-]."""
 
     def __init__(self, prior: float, prior_passes: float, memory: float,
-                 rate_scale: float = 0.0) -> None:
+                 rate_scale: float = 0.0, lag_prior: float = 0.0) -> None:
         """
         Start from ``prior`` [-] (a relative standard deviation) worth ``prior_passes``.
 
-        ``rate_scale`` [1/s] above 0: the floor grows with the force's rate (module doc).
+        ``rate_scale`` [-] above 0: the floor grows with the relaxation's held-back force, from
+        the prior ``lag_prior`` [-] for its coefficient (module doc).
         """
         self.prior = float(prior)
         self.prior_passes = float(prior_passes)
         self.memory = max(float(memory), self.prior_passes + 1.0)
         self.rate_scale = float(rate_scale)
+        self.lag_prior = float(lag_prior)
         self.reset()
 
     def reset(self) -> None:
@@ -63,20 +66,23 @@ class ForceError:
         v = self.prior * self.prior
         self.variance = (v, v)
         self.passes = 0
-        # Per axis the running means of (phi phi^T, phi e^2), phi = (1, r^2); from the prior
-        # (a, b) = (p^2, 0), their weight that of one pass each at r = 0 and r = rate_scale,
-        # scaled by prior_passes through the running mean's weights.
-        s4 = self.rate_scale ** 4
-        self._moments = [[1.0, 0.0, s4, v, 0.0], [1.0, 0.0, s4, v, 0.0]]
-        self.lag = (0.0, 0.0)
+        # Per axis the running means of (phi phi^T, phi e^2), phi = (1, r^2), start as the
+        # prior's: half of its passes at r = 0 with e^2 = p^2, half at r = rate_scale with
+        # e^2 = p^2 + b0 rate_scale^2, whose fit is (p^2, b0); prior_passes weigh it through
+        # the running mean's weights.
+        q = self.rate_scale ** 2
+        b0 = self.lag_prior if q > 0.0 else 0.0
+        start = [1.0, 0.5 * q, 0.5 * q * q, v + 0.5 * b0 * q, 0.5 * q * (v + b0 * q)]
+        self._moments = [list(start), list(start)]
+        self.lag = (b0, b0)
 
     def update(self, error_x: float, error_y: float, rate_x: float = 0.0,
                rate_y: float = 0.0) -> bool:
         """
         Take one pass's relative force error (tread minus model over Fz) [-]; True if used.
 
-        ``rate_x``, ``rate_y`` [1/s]: the model force's rate over Fz at the pass's cycle (used
-        with ``rate_scale`` above 0). A pass whose error or rate is not finite changes nothing.
+        ``rate_x``, ``rate_y`` [-]: the relaxation's held-back force over Fz at the pass's
+        cycle (used with ``rate_scale`` above 0). A pass whose error or rate is not finite changes nothing.
         """
         if not (math.isfinite(error_x) and math.isfinite(error_y)
                 and math.isfinite(rate_x) and math.isfinite(rate_y)):
@@ -100,7 +106,7 @@ class ForceError:
 
     def variance_at(self, rate_x, rate_y):
         """
-        Return the relative variances (x, y) [-] at the force rates [1/s] (floats or arrays).
+        Return the relative variances (x, y) [-] at the held-back forces [-] (floats, arrays).
 
         ``a + b r^2``; without ``rate_scale`` the mean, whatever the rate.
         """
