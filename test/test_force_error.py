@@ -71,26 +71,30 @@ def test_on_a_bag_the_bands_floor_is_the_measured_error_of_its_passes(bundled_of
     """
     The measured floor changes the bands only, by (v - p^2) Fz^2, with v the mean of the passes.
 
-    The parameter run is the shared one; the floor feeds no filter, so forces, loads and the
-    propagated part of the bands are the same, and the difference of the variances is the
-    floor's. Its value is checked against the passes' residuals (tread force minus the model
-    force of the latest cycle at or before the pass, within 20 ms, over that cycle's Fz)
-    computed here from the two tables.
+    Against a run with the parameter floor: the floor feeds no filter, so forces, loads and the
+    propagated part of the bands are the same (in the shared default run too, whose floor is
+    measured_rate), and the difference of the variances is the floor's. Its value is checked
+    against the passes' residuals (tread force minus the model force of the latest cycle at or
+    before the pass, within 20 ms, over that cycle's Fz) computed here from the two tables.
     """
-    base = bundled_offline(BAG.name)
+    default = bundled_offline(BAG.name)
     setup = vehicle_setup(BAG / 'vehicle.yaml')
-    values = dict(setup.values)
-    for tire in setup.tires:
-        values[f'{tire}.force_model_error_source'] = 'measured'
-        values[f'{tire}.force_model_error_memory'] = 1e5
-    setup = type(setup)(setup.path, setup.layout, setup.tires, values, setup.nodes, setup.node)
-    measured = evaluate_to_bytes(str(BAG), setup)
+
+    def run(source):
+        values = dict(setup.values)
+        for tire in setup.tires:
+            values[f'{tire}.force_model_error_source'] = source
+            values[f'{tire}.force_model_error_memory'] = 1e5
+        return evaluate_to_bytes(str(BAG), type(setup)(setup.path, setup.layout, setup.tires,
+                                                       values, setup.nodes, setup.node))
+    base, measured = run('parameter'), run('measured')
     defaults = EstimatorConfig()
-    prior = values.get(f'{setup.tires[0]}.force_model_error', defaults.force_model_error)
+    prior = setup.values.get(f'{setup.tires[0]}.force_model_error', defaults.force_model_error)
     weight = defaults.force_model_error_passes
     for tire in setup.tires:
         a = [r for r in _table(base['cycles']) if r['tire'] == tire]
         b = [r for r in _table(measured['cycles']) if r['tire'] == tire]
+        shared = [r for r in _table(default['cycles']) if r['tire'] == tire]
         passes = [r for r in _table(base['passes']) if r['tire'] == tire
                   and math.isfinite(r['fx_n'])]
         ok = [r for r in a if r['status'] == 0]
@@ -103,9 +107,9 @@ def test_on_a_bag_the_bands_floor_is_the_measured_error_of_its_passes(bundled_of
                 errors.append(((p['fx_n'] - c['fx_n']) / c['fz_n'],
                                (p['fy_n'] - c['fy_n']) / c['fz_n']))
         assert len(errors) > 20, tire
-        for r, q in zip(a, b):
+        for r, q, d in zip(a, b, shared, strict=True):
             assert (r['fx_n'], r['fy_n'], r['fz_n']) == (q['fx_n'], q['fy_n'], q['fz_n']) \
-                or r['status'] != 0
+                == (d['fx_n'], d['fy_n'], d['fz_n']) or r['status'] != 0
         r, q = ok[-1], [q for q in b if q['status'] == 0][-1]
         for axis, column in ((0, 'force_x_variance'), (1, 'force_y_variance')):
             floor = (q[column] - r[column]) / r['fz_n'] ** 2 + prior ** 2

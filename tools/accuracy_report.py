@@ -92,6 +92,17 @@ def floor_for_coverage(cycles, tire: str, configured: float,
     return hi
 
 
+def _floor_in_band(config) -> float:
+    """
+    Return the constant floor [share of Fz] the reported bands hold, to be taken out of them.
+
+    ``force_model_error`` with ``force_model_error_source: parameter``; 0 with a measured floor,
+    which changes from cycle to cycle and stays in: the column is then the floor a tire needs on
+    top of its reported band (0.0: none).
+    """
+    return config.force_model_error if config.force_model_error_source == 'parameter' else 0.0
+
+
 def measure(cycles_of=None) -> dict:
     """
     Return ``{bag: (accuracy by tire, floors by tire)}`` for every bundled bag.
@@ -114,7 +125,7 @@ def measure(cycles_of=None) -> dict:
             cycles = pq.read_table(io.BytesIO(result['cycles']))
         accuracy = accuracy_by_tire(cycles)
         out[name] = (accuracy, {
-            t: floor_for_coverage(cycles, t, channels[t].config.force_model_error)
+            t: floor_for_coverage(cycles, t, _floor_in_band(channels[t].config))
             for t in accuracy})
     return out
 

@@ -270,7 +270,7 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     _f('force_model_error', 0.015, 1.0e-4, 1.0, "standard deviation of the brush model's force "
        "against a tread pass's measured force, relative to Fz; also the floor of force_x_std "
        'and force_y_std [-]', 'velocity_bias'),
-    _s('force_model_error_source', 'parameter', 'floor of force_x_std and force_y_std: '
+    _s('force_model_error_source', 'measured_rate', 'floor of force_x_std and force_y_std: '
        "parameter (force_model_error) or measured (per axis, from the passes' tread force "
        "against the model's, with force_model_error as its prior) or measured_rate (the same, "
        "growing with the square of the model force's rate: an uncertain lag)", 'velocity_bias',
