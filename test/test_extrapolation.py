@@ -206,8 +206,11 @@ def test_with_transient_slip_the_added_variance_follows_the_relaxed_slip():
     # From 0.1 s on: the first interval is held (no slope yet, its error h s, not h q), and
     # the relaxed slip forgets it by exp(-V t / sigma), 0.7 % at 0.1 s. The cycles at the
     # velocity stamps are not extrapolated but hold the relaxed memory of the ones before.
+    # The floor held constant: measured_rate's grows with each channel's own force rate,
+    # which the extrapolation moves too (I16), and is not what this compares.
     config = AT_ONCE.with_parameters({'relaxation_length': 0.4, 'mu_source': 'parameter',
-                                      'load_source': 'parameter'})
+                                      'load_source': 'parameter',
+                                      'force_model_error_source': 'parameter'})
     at_once = TireChannel(config)
     at_stamp = TireChannel(config.with_parameters({'sync_wait': 0.03}))
     c_x, c_y, c_r = 40.0, -20.0, 2.0
@@ -257,8 +260,11 @@ def test_with_noisy_velocity_and_transient_slip_the_added_variance_matches_the_c
     # stamps hold the relaxed memory of the extrapolated ones before them) the force change
     # between the two channels, over the added standard deviation, must have a mean square
     # near 1: 0.7-1.3 (the cycles of one interval share their q: some 400 independent ones).
+    # The floor held constant: measured_rate's grows with each channel's own force rate,
+    # which the extrapolation moves too (I16), and is not what this compares.
     config = AT_ONCE.with_parameters({'relaxation_length': 0.4, 'mu_source': 'parameter',
-                                      'load_source': 'parameter'})
+                                      'load_source': 'parameter',
+                                      'force_model_error_source': 'parameter'})
     at_once = TireChannel(config)
     at_stamp = TireChannel(config.with_parameters({'sync_wait': 0.03}))
     rng = np.random.default_rng(5)

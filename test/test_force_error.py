@@ -119,7 +119,7 @@ def test_on_a_bag_the_bands_floor_is_the_measured_error_of_its_passes(bundled_of
 
 
 def _fit_by_rows(prior, weight, scale, lag_prior, rows):
-    """(a, b) of e^2 = a + b r^2 by numpy least squares over the prior's rows and the passes."""
+    """Return (a, b) of e^2 = a + b r^2 by numpy least squares over the prior's and the passes."""
     half = 0.5 * weight
     design = [(math.sqrt(half), 0.0), (math.sqrt(half), math.sqrt(half) * scale ** 2)]
     target = [math.sqrt(half) * prior ** 2,

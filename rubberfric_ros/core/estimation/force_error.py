@@ -82,7 +82,8 @@ class ForceError:
         Take one pass's relative force error (tread minus model over Fz) [-]; True if used.
 
         ``rate_x``, ``rate_y`` [-]: the relaxation's held-back force over Fz at the pass's
-        cycle (used with ``rate_scale`` above 0). A pass whose error or rate is not finite changes nothing.
+        cycle (used with ``rate_scale`` above 0). A pass whose error or rate is not finite
+        changes nothing.
         """
         if not (math.isfinite(error_x) and math.isfinite(error_y)
                 and math.isfinite(rate_x) and math.isfinite(rate_y)):
