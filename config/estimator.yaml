@@ -185,7 +185,7 @@
     # --- velocity_bias
     # standard deviation of the brush model's force against a tread pass's measured force, relative to Fz; also the floor of force_x_std and force_y_std [-]; range [0.0001, 1]
     force_model_error: 0.015
-    # floor of force_x_std and force_y_std: parameter (force_model_error) or measured (per axis, from the passes' tread force against the model's, with force_model_error as its prior) or measured_rate (the same, growing with the square of the model force's rate: an uncertain lag); one of: parameter, measured, measured_rate
+    # floor of force_x_std and force_y_std: parameter (force_model_error) or measured (per axis, from the passes' tread force against the model's, with force_model_error as its prior) or measured_rate (the default: the same, growing with the square of the force the relaxation holds back, relaxation_length / V times dF/dt; as measured without a relaxation_length); one of: parameter, measured, measured_rate
     force_model_error_source: 'measured_rate'
     # weight of force_model_error as the prior of the measured floor, in passes [-]; range [1, 10000]
     force_model_error_passes: 10.0

@@ -272,8 +272,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
        'and force_y_std [-]', 'velocity_bias'),
     _s('force_model_error_source', 'measured_rate', 'floor of force_x_std and force_y_std: '
        "parameter (force_model_error) or measured (per axis, from the passes' tread force "
-       "against the model's, with force_model_error as its prior) or measured_rate (the same, "
-       "growing with the square of the model force's rate: an uncertain lag)", 'velocity_bias',
+       "against the model's, with force_model_error as its prior) or measured_rate (the "
+       'default: the same, growing with the square of the force the relaxation holds back, '
+       'relaxation_length / V times dF/dt; as measured without a relaxation_length)',
+       'velocity_bias',
        ('parameter', 'measured', 'measured_rate')),
     _f('force_model_error_passes', 10.0, 1.0, 1.0e4, 'weight of force_model_error as the prior '
        'of the measured floor, in passes [-]', 'velocity_bias'),
