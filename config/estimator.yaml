@@ -89,8 +89,14 @@
     pressure_tilt_std: 0.0
     # prior standard deviation of k1 when k0 is learned [s/m]; range [0, 0.05]
     pressure_tilt_speed_std: 0.005
-    # random-walk rate of the learned k0 [1/sqrt(s)]; range [0, 1]
+    # random-walk rate of the learned k0 (and of the learned pressure_edge) [1/sqrt(s)]; range [0, 1]
     pressure_tilt_walk: 0.005
+    # edge exponent q of the sine pressure family sin(pi u)^q (1 + k (1 - 2u)) used by the tread inversion instead of pressure_exponent (the pressure falls like (1 - u)^q at the trailing edge); held within [0.2, 6]; 0 (default) = the family of pressure_exponent [-]; range [0, 6]
+    pressure_edge: 0.0
+    # prior standard deviation of pressure_edge: with pressure_edge above 0, a state learned with the lean from the shape of the passes' sliding-zone stress (mu profiled out); 0 (default) = not learned [-]; range [0, 3]
+    pressure_edge_std: 0.0
+    # the largest breakaway (over the patch length) of a pass that teaches the learned pressure_edge and lean: a zone that slides over nearly the whole patch sees the shape that carries the level, a short one only its trailing edge; 1 = every pass [-]; range [0, 1]
+    pressure_edge_anchor: 0.25
     # relaxation length sigma of first-order transient slip, d(s_t)/dt = (V / sigma)(s - s_t); 0 = steady state [m]; range [0, 10]
     relaxation_length: 0.0
     # sliding-zone friction of the brush model: constant (mu) or heinrich_kluppel (mu_adhesion + mu_H at the sliding speed); one of: constant, heinrich_kluppel

@@ -75,7 +75,8 @@ from rubberfric_ros.core.estimation.kinematics import (slip_state, slip_state_fl
 from rubberfric_ros.core.estimation.load_law import (corrected_load, corrected_slope,
                                                      law_variance, LawSchedule, LoadMeasurement)
 from rubberfric_ros.core.estimation.params import check_value, PARAMETERS, PARAMETERS_BY_NAME
-from rubberfric_ros.core.estimation.pressure import pass_tilt, tilt_moments, TiltFilter
+from rubberfric_ros.core.estimation.pressure import EDGE_LIMITS, pass_shape, pass_tilt, \
+    ShapeFilter, sliding_zone, tilt_moments, TiltFilter
 from rubberfric_ros.core.estimation.relaxation import RelaxationFilter, relaxed_slip
 from rubberfric_ros.core.estimation.rolling_radius import RadiusFilter
 from rubberfric_ros.core.estimation.tread import (adhesion_centre, adhesion_slopes,
@@ -127,7 +128,8 @@ _GAIN_INPUTS = ('tread_gain', 'tread_gain_std', 'tread_gain_walk', 'effective_ra
                 'effective_radius_deflection_std', 'normal_load', 'vertical_stiffness')
 _RELAXATION_INPUTS = ('relaxation_length', 'relaxation_length_std', 'relaxation_length_walk')
 _TILT_INPUTS = ('pressure_tilt', 'pressure_tilt_speed', 'pressure_tilt_std',
-                'pressure_tilt_speed_std', 'pressure_tilt_walk', 'pressure_exponent')
+                'pressure_tilt_speed_std', 'pressure_tilt_walk', 'pressure_exponent',
+                'pressure_edge', 'pressure_edge_std')
 # The relaxation length's learning (I14): what the lateral slip of a cycle is not known better
 # than beyond what the states of the filter take up [rad] (the velocity sensor's noise, some
 # mm/s at 10-30 m/s, averaged over the lag), plus a share of the slip (a leading edge that
@@ -246,6 +248,9 @@ class EstimatorConfig:
     pressure_tilt_std: float = _DEFAULTS['pressure_tilt_std']
     pressure_tilt_speed_std: float = _DEFAULTS['pressure_tilt_speed_std']
     pressure_tilt_walk: float = _DEFAULTS['pressure_tilt_walk']
+    pressure_edge: float = _DEFAULTS['pressure_edge']
+    pressure_edge_std: float = _DEFAULTS['pressure_edge_std']
+    pressure_edge_anchor: float = _DEFAULTS['pressure_edge_anchor']
     relaxation_length: float = _DEFAULTS['relaxation_length']
     sliding_friction: str = _DEFAULTS['sliding_friction']
     mu: float = _DEFAULTS['mu']
@@ -865,12 +870,19 @@ class TireEstimator:
             self._rates = (None, None)
         self._learned_lag = config.relaxation_source == 'learned' and self._relaxation.enabled
         if old is None or any(getattr(config, n) != getattr(old, n) for n in _TILT_INPUTS):
-            # The pressure's lean (I15): learned only with a prior width for k0.
-            self._tilt = TiltFilter((config.pressure_tilt, config.pressure_tilt_speed),
-                                    (config.pressure_tilt_std,
-                                     config.pressure_tilt_speed_std
-                                     if config.pressure_tilt_std > 0.0 else 0.0),
-                                    config.pressure_tilt_walk)
+            # The pressure's lean (I15): learned only with a prior width for k0; with the sine
+            # family's edge exponent learned too, one filter of (q, k0, k1).
+            speed_std = config.pressure_tilt_speed_std if config.pressure_tilt_std > 0.0 \
+                else 0.0
+            if config.pressure_edge > 0.0 and config.pressure_edge_std > 0.0:
+                self._tilt = ShapeFilter((self._edge_prior(config), config.pressure_tilt,
+                                          config.pressure_tilt_speed),
+                                         (config.pressure_edge_std, config.pressure_tilt_std,
+                                          speed_std), config.pressure_tilt_walk)
+            else:
+                self._tilt = TiltFilter((config.pressure_tilt, config.pressure_tilt_speed),
+                                        (config.pressure_tilt_std, speed_std),
+                                        config.pressure_tilt_walk)
             self.tilt_updates: Counter = Counter()
         self._learned_radius = config.radius_source == 'learned' and self._radius.enabled
         self._slip_variance = config.slip_variance == 'measured'
@@ -1055,9 +1067,30 @@ class TireEstimator:
         """
         self._apply_pending()
         x, p = self._tilt.at(stamp)
-        if not self._tilt.enabled:
-            return float(x[0]), math.nan, float(x[1]), math.nan
-        return float(x[0]), float(p[0, 0]), float(x[1]), float(p[1, 1])
+        # The shape filter's states are (q, k0, k1), the tilt filter's (k0, k1).
+        i = 1 if isinstance(self._tilt, ShapeFilter) else 0
+        if not self._tilt.enabled or p[i, i] == 0.0:
+            return float(x[i]), math.nan, float(x[i + 1]), math.nan
+        return float(x[i]), float(p[i, i]), float(x[i + 1]), float(p[i + 1, i + 1])
+
+    def pressure_edge(self, stamp: float = math.inf) -> tuple[float, float]:
+        """
+        Return the sine family's edge exponent q and its variance at ``stamp`` (I15).
+
+        q is 0 with the family of ``pressure_exponent``; the variance is NaN when q is not
+        learned (``pressure_edge_std`` 0).
+        """
+        self._apply_pending()
+        if isinstance(self._tilt, ShapeFilter):
+            return self._tilt.edge(stamp)
+        return self._edge_prior(self._config), math.nan
+
+    @staticmethod
+    def _edge_prior(config) -> float:
+        """Return the configured edge exponent held within EDGE_LIMITS (0: not used)."""
+        if not config.pressure_edge > 0.0:
+            return 0.0
+        return min(max(config.pressure_edge, EDGE_LIMITS[0]), EDGE_LIMITS[1])
 
     def velocity_offset(self, stamp: float = math.inf) -> tuple[float, float]:
         """Return the estimated wheel-velocity offset (v_long, v_lat) [m/s] at ``stamp`` (I10)."""
@@ -1713,12 +1746,13 @@ class TireEstimator:
             inputs = self._cycle_at(stamp)
             speed = abs(inputs[1][0]) if inputs is not None else 0.0
             tilt, tilt_variance = self._tilt.tilt(stamp, speed)
+        edge = self.pressure_edge(stamp)[0]
         result = analyse_profile(self._material, scaled, c.tread_thickness, c.contact_width,
                                  fz, length, c.pressure_exponent, self._noise_correlation(),
-                                 2.0 * c.unloaded_radius, tilt)
+                                 2.0 * c.unloaded_radius, tilt, edge)
         moments = None
         if self._tilt.enabled and result.status == TreadStatus.OK:
-            moments = self._tilt_moments(scaled, result)
+            moments = self._tilt_moments(scaled, result, edge)
         slopes = None
         centre = math.nan
         if (self._gain.enabled or self._radius.enabled or self._relaxation.enabled) \
@@ -1988,8 +2022,13 @@ class TireEstimator:
         verdict = self._radius.update(stamp, slip - predicted + h * radius, h, load, variance)
         self.radius_updates[verdict.value] += 1
 
-    def _tilt_moments(self, profile: TreadProfile, result: ProfileResult):
-        """Return the sliding zone's moments of I15 for ``profile`` (gain taken out)."""
+    def _tilt_moments(self, profile: TreadProfile, result: ProfileResult, edge: float = 0.0):
+        """
+        Return the sliding zone's moments of I15 for ``profile`` (gain taken out).
+
+        A :class:`SlidingZone` where the edge exponent is learned (the shape filter), else the
+        :class:`TiltMoments` of the family in use (the sine family's at ``edge`` above 0).
+        """
         c = self._config
         lon = np.asarray(profile.longitudinal, dtype=float)
         lat = np.asarray(profile.lateral, dtype=float)
@@ -1999,8 +2038,11 @@ class TireEstimator:
         gx, gy = lon / c.tread_thickness, lat / c.tread_thickness
         secant = 2.0 * self._material.energy_derivative(3.0 + gx * gx + gy * gy)
         tangent = self._material.shear_tangent(np.hypot(gx, gy))
-        return tilt_moments(xi, result.contact_length, c.pressure_exponent,
-                            np.stack((secant * gx, secant * gy)), tangent, result.breakaway)
+        tau = np.stack((secant * gx, secant * gy))
+        if isinstance(self._tilt, ShapeFilter):
+            return sliding_zone(xi, result.contact_length, tau, tangent, result.breakaway)
+        return tilt_moments(xi, result.contact_length, c.pressure_exponent, tau, tangent,
+                            result.breakaway, edge)
 
     def _update_tilt(self, stamp: float, prepared: 'PreparedPass') -> None:
         """Feed one pass's sliding zone to the pressure's lean (I15)."""
@@ -2008,11 +2050,22 @@ class TireEstimator:
         if moments is None or not self._tilt.enabled:
             return
         result = prepared.result.profile
+        shape = isinstance(self._tilt, ShapeFilter)
+        if shape and not moments.start <= self._config.pressure_edge_anchor:
+            # A zone behind the anchor sees only the trailing edge's fall, which a family
+            # fitted to it extrapolates to the front wrongly (docs/accuracy.md measures it).
+            self.tilt_updates['short'] += 1
+            return
         if not noise > 0.0:
-            # Unknown sample noise: the residual scale of the fit at the current tilt.
-            dof = moments.samples * 2 - 2
-            noise = moments.chi2(tilt) / dof if dof > 0 else math.nan
-        estimate = pass_tilt(moments, noise, result.noise_correlation)
+            # Unknown sample noise: the residual scale of the fit at the current shape.
+            dof = moments.samples * 2 - (4 if shape else 2)
+            chi = moments.chi2(self._tilt.edge(stamp)[0], tilt) if shape \
+                else moments.chi2(tilt)
+            noise = chi / dof if dof > 0 else math.nan
+        if shape:
+            estimate = pass_shape(moments, noise, result.noise_correlation)
+        else:
+            estimate = pass_tilt(moments, noise, result.noise_correlation)
         if estimate is None:
             self.tilt_updates['rejected'] += 1
             return

@@ -136,7 +136,18 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     _f('pressure_tilt_speed_std', 0.005, 0.0, 0.05, 'prior standard deviation of k1 when k0 is '
        'learned [s/m]', 'tire'),
     _f('pressure_tilt_walk', 0.005, 0.0, 1.0, 'random-walk rate of the learned k0 '
-       '[1/sqrt(s)]', 'tire'),
+       '(and of the learned pressure_edge) [1/sqrt(s)]', 'tire'),
+    _f('pressure_edge', 0.0, 0.0, 6.0, 'edge exponent q of the sine pressure family '
+       'sin(pi u)^q (1 + k (1 - 2u)) used by the tread inversion instead of pressure_exponent '
+       '(the pressure falls like (1 - u)^q at the trailing edge); held within [0.2, 6]; 0 '
+       '(default) = the family of pressure_exponent [-]', 'tire'),
+    _f('pressure_edge_std', 0.0, 0.0, 3.0, 'prior standard deviation of pressure_edge: with '
+       "pressure_edge above 0, a state learned with the lean from the shape of the passes' "
+       'sliding-zone stress (mu profiled out); 0 (default) = not learned [-]', 'tire'),
+    _f('pressure_edge_anchor', 0.25, 0.0, 1.0, 'the largest breakaway (over the patch length) '
+       'of a pass that teaches the learned pressure_edge and lean: a zone that slides over '
+       'nearly the whole patch sees the shape that carries the level, a short one only its '
+       'trailing edge; 1 = every pass [-]', 'tire'),
     _f('relaxation_length', 0.0, 0.0, 10.0, 'relaxation length sigma of first-order '
        'transient slip, d(s_t)/dt = (V / sigma)(s - s_t); 0 = steady state [m]', 'tire'),
     _s('sliding_friction', 'constant', 'sliding-zone friction of the brush model: constant '

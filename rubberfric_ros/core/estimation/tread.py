@@ -49,6 +49,7 @@ import math
 from typing import Optional, Protocol
 
 import numpy as np
+from rubberfric_ros.core.estimation.pressure import edge_integral, edge_shape
 from rubberfric_ros.core.tire.gim import PARABOLA, pressure_shape
 from scipy import special
 
@@ -277,7 +278,8 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
                     width: float, normal_load: float, default_length: float,
                     pressure_exponent: float = PARABOLA,
                     noise_correlation: Optional[float] = None,
-                    longest: float = math.inf, pressure_tilt: float = 0.0) -> ProfileResult:
+                    longest: float = math.inf, pressure_tilt: float = 0.0,
+                    pressure_edge: float = 0.0) -> ProfileResult:
     """
     Return the forces and friction estimate of one profile.
 
@@ -288,7 +290,9 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
     (AR(1)), or None to estimate it from this profile's residuals (I7); ``longest`` [m] the
     tire's diameter, which a reported contact length must stay below; ``pressure_tilt`` k [-]
     (|k| < 1) leans the pressure forward by the factor ``1 + k (1 - 2u)`` (I15; p0 is
-    unchanged, the factor integrates to 1).
+    unchanged, the factor integrates to 1); ``pressure_edge`` q [-] above 0 replaces the family
+    by the sine family ``sin(pi u)^q`` of free edge exponent (I15, ``pressure.edge_shape``;
+    the exponent n is then not used).
     """
     reason = validate_profile(profile, default_length, longest)
     length = profile.contact_length if profile.contact_length > 0.0 else default_length
@@ -315,7 +319,12 @@ def analyse_profile(material: ShearMaterial, profile: TreadProfile, tread_thickn
                              math.nan, 0, float(length),
                              'deformation too large: the shear stresses overflow')
     u = xi / length
-    if pressure_exponent == PARABOLA:
+    if pressure_edge > 0.0:
+        # The lean is part of edge_shape: the tilt below is not applied twice.
+        pressure = normal_load / (width * length * edge_integral(pressure_edge)) \
+            * edge_shape(u, pressure_edge, pressure_tilt)
+        pressure_tilt = 0.0
+    elif pressure_exponent == PARABOLA:
         p_m = 1.5 * normal_load / (width * length)
         pressure = 4.0 * p_m * u * (1.0 - u)
     else:
