@@ -1081,6 +1081,9 @@ class TireEstimator:
         learned (``pressure_edge_std`` 0).
         """
         self._apply_pending()
+        return self._edge_at(stamp)
+
+    def _edge_at(self, stamp: float) -> tuple[float, float]:
         if isinstance(self._tilt, ShapeFilter):
             return self._tilt.edge(stamp)
         return self._edge_prior(self._config), math.nan
@@ -1746,7 +1749,7 @@ class TireEstimator:
             inputs = self._cycle_at(stamp)
             speed = abs(inputs[1][0]) if inputs is not None else 0.0
             tilt, tilt_variance = self._tilt.tilt(stamp, speed)
-        edge = self.pressure_edge(stamp)[0]
+        edge = self._edge_at(stamp)[0]
         result = analyse_profile(self._material, scaled, c.tread_thickness, c.contact_width,
                                  fz, length, c.pressure_exponent, self._noise_correlation(),
                                  2.0 * c.unloaded_radius, tilt, edge)
