@@ -212,3 +212,20 @@ def test_estimator_learns_the_shape_from_anchoring_passes_only():
     fixed = TireEstimator(replace(config, pressure_edge_std=0.0))
     assert fixed.pressure_edge()[0] == 1.0 and math.isnan(fixed.pressure_edge()[1])
     assert TireEstimator(EstimatorConfig()).pressure_edge()[0] == 0.0
+
+
+def test_learned_calibration_keeps_the_edge_exponent():
+    from rubberfric_ros.core.estimation.calibration import calibrated_parameters, \
+        learned_calibration, TireCalibration
+    from rubberfric_ros.core.estimation.estimator import EstimatorConfig
+    from rubberfric_ros.core.estimation.vehicle import VehicleEstimator
+    own = calibrated_parameters({'fl': TireCalibration('fl', 1.0, 10, pressure_edge=0.63,
+                                                       pressure_edge_std=0.04)})['fl']
+    assert own['pressure_edge'] == 0.63 and own['pressure_edge_std'] == 0.04
+    assert 'pressure_edge' not in calibrated_parameters({'fl': TireCalibration('fl', 1.0,
+                                                                               1)})['fl']
+    taught = VehicleEstimator({'fl': EstimatorConfig(pressure_edge=0.8, pressure_edge_std=0.3)})
+    idle = VehicleEstimator({'fl': EstimatorConfig(pressure_edge=0.8)})
+    cal = learned_calibration(taught)['fl']
+    assert cal.pressure_edge == 0.8 and cal.pressure_edge_std == pytest.approx(0.3)
+    assert math.isnan(learned_calibration(idle)['fl'].pressure_edge)

@@ -34,3 +34,6 @@ float64 pressure_tilt           # forward lean k0 of the contact pressure at res
 float64 pressure_tilt_std       # [-]
 float64 pressure_tilt_speed     # rise k1 of the lean with the rolling speed [s/m]
 float64 pressure_tilt_speed_std # [s/m]
+# p ~ sin(pi u)^q (1 + k (1 - 2u)) with pressure_edge q above 0 (I15); NaN: not learned
+float64 pressure_edge           # edge exponent q of the sine pressure family [-]
+float64 pressure_edge_std       # [-]

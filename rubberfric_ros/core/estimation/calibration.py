@@ -78,6 +78,8 @@ class TireCalibration:
     pressure_tilt_std: float = _NAN
     pressure_tilt_speed: float = _NAN
     pressure_tilt_speed_std: float = _NAN
+    pressure_edge: float = _NAN
+    pressure_edge_std: float = _NAN
 
     def as_dict(self) -> dict:
         """Return the fields as a plain dict."""
@@ -144,6 +146,10 @@ def learned_calibration(vehicle: Any, tires: Optional[Iterable[str]] = None
             # The pressure's forward lean and its rise with speed (I15).
             values.update(pressure_tilt=k0, pressure_tilt_std=_std(k0_variance),
                           pressure_tilt_speed=k1, pressure_tilt_speed_std=_std(k1_variance))
+        edge, edge_variance = estimator.pressure_edge()
+        if math.isfinite(edge_variance):
+            # The sine family's edge exponent, learned with the lean (I15).
+            values.update(pressure_edge=edge, pressure_edge_std=_std(edge_variance))
         out[name] = TireCalibration(name, stamp, passes, **values)
     return out
 
@@ -159,7 +165,8 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
     (``tread_gain``, ``tread_gain_std``), the rolling radius (``effective_radius``,
     ``effective_radius_std``), the relaxation length (``relaxation_length``,
     ``relaxation_length_std``), the pressure's lean (``pressure_tilt``,
-    ``pressure_tilt_speed`` and their ``_std``), and ``vehicle_mass`` under
+    ``pressure_tilt_speed`` and their ``_std``), the sine family's edge exponent
+    (``pressure_edge``, ``pressure_edge_std``), and ``vehicle_mass`` under
     the node (key ``None``) when it was learned.
     """
     out: dict = {}
@@ -194,6 +201,10 @@ def calibrated_parameters(learned: Mapping[str, TireCalibration]) -> dict[str, d
             own['pressure_tilt_speed'] = float(min(max(cal.pressure_tilt_speed, -0.05), 0.05))
             own['pressure_tilt_speed_std'] = float(min(max(cal.pressure_tilt_speed_std, 1e-6),
                                                        0.05))
+        if math.isfinite(cal.pressure_edge) and math.isfinite(cal.pressure_edge_std):
+            # The learned shape restarts where it was: the family with it, so pressure_edge.
+            own['pressure_edge'] = float(min(max(cal.pressure_edge, 0.2), 6.0))
+            own['pressure_edge_std'] = float(min(max(cal.pressure_edge_std, 1e-4), 3.0))
         out[name] = own
         if math.isfinite(cal.vehicle_mass):
             out[None] = {'vehicle_mass': float(cal.vehicle_mass)}
