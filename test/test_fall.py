@@ -38,6 +38,39 @@ from rubberfric_ros.core.estimation.filters import (BiasedLevelFilter, FallingLe
                                                     Verdict)
 
 
+def test_a_pending_run_of_rejected_passes_widens_the_level_until_it_is_resolved():
+    """
+    Widen the level by a pending run's offset, and by nothing once the run is resolved.
+
+    A rejected pass is an outlier or a new road: until the next pass says which, the reported
+    variance holds its offset from the estimate squared.
+    """
+    def steady():
+        f = FallingLevelFilter(1.0, 0.09, 0.0, 0.0, 0.0, 3.0, 2)
+        for k in range(20):
+            assert f.update(0.1 * k, 1.0, 1e-4) == Verdict.ACCEPTED
+        return f
+    f = steady()
+    _, before = f.at(2.0)
+    _, _, _, before_slide = f.sliding_at(2.0, 0.5)
+    assert f.update(2.0, 0.5, 1e-4) == Verdict.REJECTED
+    mu, var = f.at(2.05)
+    _, var_static, slide, var_slide = f.sliding_at(2.05, 0.5)
+    assert mu == 1.0 and slide == 1.0                       # the estimate does not move
+    # No random walk and no fall: the offset is the rejected pass's 0.5 - 1.0, at any speed.
+    assert var == pytest.approx(before + 0.25, rel=1e-12) and var_static == var
+    assert var_slide == pytest.approx(before_slide + 0.25, rel=1e-12)
+    # An outlier: the next pass agrees with the estimate; the run and its term are gone.
+    assert f.update(2.1, 1.0, 1e-4) == Verdict.ACCEPTED
+    assert f.at(2.1)[1] < before
+    # A new road: the next pass agrees with the run; the level is re-initialised to it.
+    g = steady()
+    g.update(2.0, 0.5, 1e-4)
+    assert g.update(2.1, 0.5, 1e-4) == Verdict.REINITIALISED
+    mu, var = g.at(2.1)
+    assert mu == pytest.approx(0.5, rel=1e-12) and var < 1e-4
+
+
 def test_one_update_against_the_hand_derivation():
     # Prior mu_s 1 (var 0.09), fall f ~ N(0, 0.2^2), no shared bias, no random walk. The first
     # pass z = 0.9 (r = 0.01) at h = 0.5 scales the fall's prior to the pass: var(d) =
@@ -144,9 +177,12 @@ def test_ignoring_the_fall_misses_the_static_level_the_fall_state_finds():
     rng = np.random.default_rng(0)
     passes = _tanh_world(rng, 40)
     flat = FallingLevelFilter(1.0, 0.3 ** 2, 1e-4, 0.0, 0.0, 3.0, 2)
+    accepted = []
     for stamp, z, r, _ in passes:
-        flat.update(stamp, z, r, 1.0, 0.0)
-    mu, var = flat.at(4.0)
+        if flat.update(stamp, z, r, 1.0, 0.0) != Verdict.REJECTED:
+            accepted.append(stamp)
+    # At its last update (a pass rejected after it would widen the band by its offset).
+    mu, var = flat.at(accepted[-1])
     assert 1.05 - mu > 4.0 * math.sqrt(var)
 
 

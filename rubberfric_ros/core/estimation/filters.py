@@ -154,10 +154,11 @@ class LevelFilter(_StampedHistory):
         Return (level, reported variance) at ``stamp`` [s].
 
         The state of the latest update stamped at or before ``stamp``, predicted to it; the
-        variance includes the model-error floor.
+        variance includes the model-error floor and a pending run's offset (:func:`_unresolved`).
         """
         state = self._state_at(stamp)
-        return state.value, self._predicted(state, stamp) + self.model_variance
+        return state.value, self._predicted(state, stamp) + self.model_variance \
+            + _unresolved(state) ** 2
 
     def predict(self, stamp: float) -> None:
         """Advance to ``stamp`` [s] without a measurement: the variance grows (no update)."""
@@ -702,10 +703,11 @@ class BiasedLevelFilter(_StampedHistory):
         """Return (level, its marginal variance) at ``stamp`` [s]."""
         state = self._state_at(stamp)
         p00, _, p11 = self._predicted(state, stamp)
+        unresolved = _unresolved(state) ** 2
         if self.learn_bias or state.updates == 0:
-            return state.value[0], p00
+            return state.value[0], p00 + unresolved
         noise = self._grown(state.noise_variance, state.stamp, stamp)
-        return state.value[0], noise + state.leverage * state.leverage * p11
+        return state.value[0], noise + state.leverage * state.leverage * p11 + unresolved
 
     def _grown(self, variance: float, since: float, stamp: float) -> float:
         """Return a noise variance grown by the level's random walk to ``stamp``, bounded."""
@@ -971,7 +973,7 @@ class FallingLevelFilter(_StampedHistory):
         # the true fall has another form, that extrapolation is off by a share of the fall
         # between zero and the passes' own speeds (a consider term, zero without a fall).
         form = self.form_error * state.value[1] * state.basis
-        return covariance[0] + form * form
+        return covariance[0] + form * form + _unresolved(state) ** 2
 
     def fall_at(self, stamp: float) -> tuple[float, float]:
         """Return (d, its reported variance) at ``stamp`` [s]: the fall in units of the level."""
@@ -988,8 +990,14 @@ class FallingLevelFilter(_StampedHistory):
         state, covariance = self._reported(stamp)
         c00, c01, c11 = covariance
         mu, d = state.value
-        return (mu, self._static_variance(state, covariance), mu - basis * d,
-                c00 - 2.0 * basis * c01 + basis * basis * c11)
+        variance = c00 - 2.0 * basis * c01 + basis * basis * c11
+        shift = _unresolved(state)
+        if shift:
+            # The run's level at this speed: the relative fall held, as a re-initialisation
+            # keeps it.
+            keep = 1.0 - (d / mu if mu > 0.0 else 0.0) * basis
+            variance = variance + (shift * keep) ** 2
+        return mu, self._static_variance(state, covariance), mu - basis * d, variance
 
     def predict(self, stamp: float) -> None:
         """Advance to ``stamp`` [s] without a measurement: the variances grow."""
@@ -1088,6 +1096,24 @@ class FallingLevelFilter(_StampedHistory):
             bias_variance=state.bias_variance * scale * scale, updates=state.updates + 1,
             run=(), basis=mean_h))
         return Verdict.REINITIALISED
+
+
+def _unresolved(state) -> float:
+    """
+    Return how far the pending run of rejected passes puts mu_s from the estimate [-].
+
+    A pass the gate rejects is an outlier or the first pass on a new road; until the next
+    pass agrees with the estimate (the run is dropped) or with the run (a re-initialisation),
+    the estimator cannot tell which, so the reported variance holds the run's offset from
+    the estimate squared: the whole of the other hypothesis, for one pass interval or two.
+    0 with no run.
+    """
+    run = state.run
+    if not run:
+        return 0.0
+    weights = [1.0 / max(entry[1], 1e-300) for entry in run]
+    value = state.value if isinstance(state.value, float) else state.value[0]
+    return sum(w * entry[0] for w, entry in zip(weights, run)) / sum(weights) - value
 
 
 def _transformed(a: tuple, matrix: tuple, r: float, gain: tuple) -> tuple:
