@@ -43,7 +43,7 @@ def test_a_pending_run_of_rejected_passes_widens_the_level_until_it_is_resolved(
     Widen the level by a pending run's offset, and by nothing once the run is resolved.
 
     A rejected pass is an outlier or a new road: until the next pass says which, the reported
-    variance holds its offset from the estimate squared.
+    variance holds half its offset from the estimate squared (even odds).
     """
     def steady():
         f = FallingLevelFilter(1.0, 0.09, 0.0, 0.0, 0.0, 3.0, 2)
@@ -57,9 +57,10 @@ def test_a_pending_run_of_rejected_passes_widens_the_level_until_it_is_resolved(
     mu, var = f.at(2.05)
     _, var_static, slide, var_slide = f.sliding_at(2.05, 0.5)
     assert mu == 1.0 and slide == 1.0                       # the estimate does not move
-    # No random walk and no fall: the offset is the rejected pass's 0.5 - 1.0, at any speed.
-    assert var == pytest.approx(before + 0.25, rel=1e-12) and var_static == var
-    assert var_slide == pytest.approx(before_slide + 0.25, rel=1e-12)
+    # No random walk and no fall: the offset is the rejected pass's 0.5 - 1.0, at any speed,
+    # at even odds of a new road: 0.5^2 / 2.
+    assert var == pytest.approx(before + 0.125, rel=1e-12) and var_static == var
+    assert var_slide == pytest.approx(before_slide + 0.125, rel=1e-12)
     # An outlier: the next pass agrees with the estimate; the run and its term are gone.
     assert f.update(2.1, 1.0, 1e-4) == Verdict.ACCEPTED
     assert f.at(2.1)[1] < before

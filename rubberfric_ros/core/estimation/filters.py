@@ -158,7 +158,7 @@ class LevelFilter(_StampedHistory):
         """
         state = self._state_at(stamp)
         return state.value, self._predicted(state, stamp) + self.model_variance \
-            + _unresolved(state) ** 2
+            + _STEP_SHARE * _unresolved(state) ** 2
 
     def predict(self, stamp: float) -> None:
         """Advance to ``stamp`` [s] without a measurement: the variance grows (no update)."""
@@ -703,7 +703,7 @@ class BiasedLevelFilter(_StampedHistory):
         """Return (level, its marginal variance) at ``stamp`` [s]."""
         state = self._state_at(stamp)
         p00, _, p11 = self._predicted(state, stamp)
-        unresolved = _unresolved(state) ** 2
+        unresolved = _STEP_SHARE * _unresolved(state) ** 2
         if self.learn_bias or state.updates == 0:
             return state.value[0], p00 + unresolved
         noise = self._grown(state.noise_variance, state.stamp, stamp)
@@ -973,7 +973,7 @@ class FallingLevelFilter(_StampedHistory):
         # the true fall has another form, that extrapolation is off by a share of the fall
         # between zero and the passes' own speeds (a consider term, zero without a fall).
         form = self.form_error * state.value[1] * state.basis
-        return covariance[0] + form * form + _unresolved(state) ** 2
+        return covariance[0] + form * form + _STEP_SHARE * _unresolved(state) ** 2
 
     def fall_at(self, stamp: float) -> tuple[float, float]:
         """Return (d, its reported variance) at ``stamp`` [s]: the fall in units of the level."""
@@ -996,7 +996,7 @@ class FallingLevelFilter(_StampedHistory):
             # The run's level at this speed: the relative fall held, as a re-initialisation
             # keeps it.
             keep = 1.0 - (d / mu if mu > 0.0 else 0.0) * basis
-            variance = variance + (shift * keep) ** 2
+            variance = variance + _STEP_SHARE * (shift * keep) ** 2
         return mu, self._static_variance(state, covariance), mu - basis * d, variance
 
     def predict(self, stamp: float) -> None:
@@ -1098,15 +1098,20 @@ class FallingLevelFilter(_StampedHistory):
         return Verdict.REINITIALISED
 
 
+# The odds of a new road against an outlier while a run is pending: even. About the kept
+# estimate, a mixture of 'no change' and 'moved by the run's offset D' at even odds has the
+# variance D^2 / 2.
+_STEP_SHARE = 0.5
+
+
 def _unresolved(state) -> float:
     """
     Return how far the pending run of rejected passes puts mu_s from the estimate [-].
 
     A pass the gate rejects is an outlier or the first pass on a new road; until the next
     pass agrees with the estimate (the run is dropped) or with the run (a re-initialisation),
-    the estimator cannot tell which, so the reported variance holds the run's offset from
-    the estimate squared: the whole of the other hypothesis, for one pass interval or two.
-    0 with no run.
+    the estimator cannot tell which, so the reported variance holds ``_STEP_SHARE`` times the
+    run's offset from the estimate squared, for one pass interval or two. 0 with no run.
     """
     run = state.run
     if not run:
