@@ -169,7 +169,47 @@ def pass_tilt(moments: TiltMoments, noise: float,
     return k, 1.0 / information
 
 
-class TiltFilter:
+class _RandomWalkStates:
+    """
+    What the tilt's and the shape's filters share: a state that random-walks per component.
+
+    Subclasses set ``prior``, ``prior_variance`` and ``walk_variance`` (arrays of one length)
+    and call :meth:`reset`; each component's variance grows by its walk and never beyond its
+    prior's, and :meth:`at` answers for any stamp with the latest update at or before it.
+    """
+
+    def reset(self) -> None:
+        """Return to the prior."""
+        self.x = self.prior.copy()
+        self.p = np.diag(self.prior_variance)
+        self.stamp = -math.inf
+        self.updates = 0
+        self.rejected = 0
+        self._history: deque = deque([(-math.inf, self.x.copy(), self.p.copy())],
+                                     maxlen=_HISTORY)
+
+    @property
+    def enabled(self) -> bool:
+        """Return whether the state is learned (its first component's prior variance > 0)."""
+        return self.prior_variance[0] > 0.0
+
+    def at(self, stamp: float) -> tuple[np.ndarray, np.ndarray]:
+        """Return (the state, its covariance) of the latest update at or before ``stamp``."""
+        for kept, x, p in reversed(self._history):
+            if kept <= stamp:
+                return x, self._grown(p, stamp - kept if math.isfinite(kept) else 0.0)
+        return self._history[0][1], self._history[0][2]
+
+    def _grown(self, p: np.ndarray, dt: float) -> np.ndarray:
+        if not (math.isfinite(dt) and dt > 0.0):
+            return p
+        out = p.copy()
+        for i in range(len(self.prior_variance)):
+            out[i, i] = min(out[i, i] + self.walk_variance[i] * dt, self.prior_variance[i])
+        return out
+
+
+class TiltFilter(_RandomWalkStates):
     """
     Kalman filter of the tilt ``(k0, k1 [s/m])`` of ``k = k0 + k1 |V|`` (I15).
 
@@ -192,28 +232,6 @@ class TiltFilter:
         self.gate = float(gate)
         self.reset()
 
-    def reset(self) -> None:
-        """Return to the prior."""
-        self.x = self.prior.copy()
-        self.p = np.diag(self.prior_variance)
-        self.stamp = -math.inf
-        self.updates = 0
-        self.rejected = 0
-        self._history: deque = deque([(-math.inf, self.x.copy(), self.p.copy())],
-                                     maxlen=_HISTORY)
-
-    @property
-    def enabled(self) -> bool:
-        """Return whether the tilt is learned (k0's prior variance above 0)."""
-        return self.prior_variance[0] > 0.0
-
-    def at(self, stamp: float) -> tuple[np.ndarray, np.ndarray]:
-        """Return ((k0, k1), their 2 x 2 covariance) of the latest update at or before stamp."""
-        for kept, x, p in reversed(self._history):
-            if kept <= stamp:
-                return x, self._grown(p, stamp - kept if math.isfinite(kept) else 0.0)
-        return self._history[0][1], self._history[0][2]
-
     def tilt(self, stamp: float, speed: float) -> tuple[float, float]:
         """Return (k, its variance) at ``stamp`` and rolling speed ``speed`` [m/s]."""
         x, p = self.at(stamp)
@@ -235,14 +253,6 @@ class TiltFilter:
         prior = float(h @ (self.prior_variance * h))
         _, variance = self.tilt(stamp, speed)
         return math.sqrt(min(1.0, max(variance, 0.0) / prior)) if prior > 0.0 else 1.0
-
-    def _grown(self, p: np.ndarray, dt: float) -> np.ndarray:
-        if not (math.isfinite(dt) and dt > 0.0):
-            return p
-        out = p.copy()
-        for i in range(2):
-            out[i, i] = min(out[i, i] + self.walk_variance[i] * dt, self.prior_variance[i])
-        return out
 
     def update(self, stamp: float, speed: float, z: float, variance: float) -> Verdict:
         """Take one pass's estimate ``z`` of k (``variance``) at rolling ``speed`` [m/s]."""
@@ -440,7 +450,7 @@ def pass_shape(zone: SlidingZone, noise: float,
     return np.array([q, k]), np.linalg.inv(information)
 
 
-class ShapeFilter:
+class ShapeFilter(_RandomWalkStates):
     """
     Kalman filter of the sine family's shape ``(q, k0, k1 [s/m])``, ``k = k0 + k1 |V|``.
 
@@ -469,28 +479,6 @@ class ShapeFilter:
         self.gate = float(gate)
         self.reset()
 
-    def reset(self) -> None:
-        """Return to the prior."""
-        self.x = self.prior.copy()
-        self.p = np.diag(self.prior_variance)
-        self.stamp = -math.inf
-        self.updates = 0
-        self.rejected = 0
-        self._history: deque = deque([(-math.inf, self.x.copy(), self.p.copy())],
-                                     maxlen=_HISTORY)
-
-    @property
-    def enabled(self) -> bool:
-        """Return whether the shape is learned (q's prior variance above 0)."""
-        return self.prior_variance[0] > 0.0
-
-    def at(self, stamp: float) -> tuple[np.ndarray, np.ndarray]:
-        """Return ((q, k0, k1), their 3 x 3 covariance) of the latest update at or before stamp."""
-        for kept, x, p in reversed(self._history):
-            if kept <= stamp:
-                return x, self._grown(p, stamp - kept if math.isfinite(kept) else 0.0)
-        return self._history[0][1], self._history[0][2]
-
     def edge(self, stamp: float) -> tuple[float, float]:
         """Return (q, its variance) at ``stamp``."""
         x, p = self.at(stamp)
@@ -518,14 +506,6 @@ class ShapeFilter:
             if prior > 0.0:
                 share = max(share, min(1.0, max(float(h @ p @ h), 0.0) / prior))
         return math.sqrt(share)
-
-    def _grown(self, p: np.ndarray, dt: float) -> np.ndarray:
-        if not (math.isfinite(dt) and dt > 0.0):
-            return p
-        out = p.copy()
-        for i in range(3):
-            out[i, i] = min(out[i, i] + self.walk_variance[i] * dt, self.prior_variance[i])
-        return out
 
     def update(self, stamp: float, speed: float, z: np.ndarray,
                covariance: np.ndarray) -> Verdict:
