@@ -49,7 +49,7 @@ from typing import Optional
 __all__ = ['LevelFilter', 'LevelState', 'BiasedLevelFilter', 'BiasedLevelState', 'Verdict',
            'FallingLevelFilter', 'FallingLevelState',
            'LoadFilter', 'LoadState', 'GainFilter',
-           'agreeing_mean', 'contact_length_load', 'load_contact_length', 'load_slope']
+           'agreeing_mean', 'run_mean', 'contact_length_load', 'load_contact_length', 'load_slope']
 
 # Snapshots kept per filter (a cycle waits a few ms for its inputs; passes come every ~0.1 s).
 _HISTORY = 16
@@ -248,6 +248,20 @@ def agreeing_mean(pending: list, gate: float, bounds: tuple) -> Optional[float]:
     if spread > gate * gate * len(pending) or not bounds[0] <= mean <= bounds[1]:
         return None
     return mean
+
+
+def run_mean(pending: list, entry: tuple, count: int, gate: float,
+             bounds: tuple) -> tuple[list, Optional[float]]:
+    """
+    Add a gated (x, variance) to the run; return (the run kept, the mean to re-initialise to).
+
+    The mean is None until ``count`` measurements are in the run, and when they do not agree
+    (:func:`agreeing_mean`); once ``count`` are in, the run starts again either way.
+    """
+    pending.append(entry)
+    if len(pending) < count:
+        return pending, None
+    return [], agreeing_mean(pending, gate, bounds)
 
 
 def contact_length_load(length: float, stiffness: float, radius: float) -> float:
@@ -1220,13 +1234,9 @@ class GainFilter:
         if self.last_gated:
             self.variance = p
             self.rejected += 1
-            self._pending.append((z / h, variance / (h * h)))
-            if len(self._pending) < self.reinit_count:
-                self._history.append((self.stamp, self.value, self.variance))
-                return Verdict.REJECTED
             # A run of rejected measurements: a real change if they agree with each other.
-            mean = agreeing_mean(self._pending, self.gate, self.bounds)
-            self._pending = []
+            self._pending, mean = run_mean(self._pending, (z / h, variance / (h * h)),
+                                           self.reinit_count, self.gate, self.bounds)
             if mean is None:
                 self._history.append((self.stamp, self.value, self.variance))
                 return Verdict.REJECTED

@@ -36,7 +36,7 @@ from __future__ import annotations
 from collections import deque
 import math
 
-from rubberfric_ros.core.estimation.filters import agreeing_mean, Verdict
+from rubberfric_ros.core.estimation.filters import run_mean, Verdict
 
 __all__ = ['RadiusFilter']
 
@@ -160,13 +160,9 @@ class RadiusFilter:
         if self.last_gated:
             self.covariance = (p00, p01, p11)
             self.rejected += 1
-            self._pending.append((z / h - d * share, variance / (h * h)))
-            if len(self._pending) < self.reinit_count:
-                self._history.append((self.stamp, self.value, self.covariance))
-                return Verdict.REJECTED
             # A run of rejected measurements: a real change if they agree with each other.
-            mean = agreeing_mean(self._pending, self.gate, self.bounds)
-            self._pending = []
+            self._pending, mean = run_mean(self._pending, (z / h - d * share, variance / (h * h)),
+                                           self.reinit_count, self.gate, self.bounds)
             if mean is None:
                 self._history.append((self.stamp, self.value, self.covariance))
                 return Verdict.REJECTED
